@@ -1,0 +1,58 @@
+"""The ``carebook`` command line: the same code the notebooks call, headless.
+
+``carebook plan``, ``carebook demo``, ``carebook home``, ``carebook bench TARGET`` ...
+Subcommands live in :mod:`carebook.commands` (and benchmarks in :mod:`carebook.bench`);
+this module only dispatches.  A user's mistake (:class:`carebook.errors.CarebookError`)
+is printed as one message with exit code 2, never as a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import importlib.util
+import sys
+from collections.abc import Sequence
+
+from carebook.errors import CarebookError
+
+#: Subcommand name -> module under carebook.commands; listed only if the module exists.
+COMMANDS = ("demo", "plan", "home", "customise", "history", "bench")
+
+
+def _available(package: str, names: Sequence[str]) -> list[str]:
+    return [n for n in names if importlib.util.find_spec(f"{package}.{n}") is not None]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Build the argument parser with every available subcommand."""
+    parser = argparse.ArgumentParser(
+        prog="carebook",
+        description="carebook — dementia-care robotics workbook (plans, home, benchmarks)",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    for name in _available("carebook.commands", COMMANDS):
+        module = importlib.import_module(f"carebook.commands.{name}")
+        command = sub.add_parser(name, help=module.HELP, description=module.HELP)
+        module.add_arguments(command)
+        command.set_defaults(_run=module.run)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI; returns the exit code (0 ok, 1 no plan / failed, 2 bad input)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args._run(args) or 0)
+    except CarebookError as error:
+        print(f"carebook: error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("carebook: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
