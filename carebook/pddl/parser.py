@@ -1,0 +1,442 @@
+"""Read the seed's contingent PDDL (Contingent-FF's dialect) into :mod:`carebook.pddl.model`.
+
+The grammar is ``grammar.lark`` (LALR(1), contextual lexer).  The transformer runs inline,
+while lark reduces, so no parse tree is built and deeply nested formulas need no
+recursion.  Every node gets ``pos``; finer places (the name, each argument, each type of
+a node) are kept in a :class:`~carebook.pddl.checks.Spots` table for the semantic checks.
+
+Seed 000, "A Knowledge-engineering-enhanced AI planner": Figure 2 (domain fragment),
+Figure 3 (problem, printed with ``(: domain ...)``) and Figure 9 (the wildcard template,
+printed with commas between parameters and with ``?as_ob`` used where ``?asob`` is
+declared — which must give a clear error, not a crash).
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from functools import cache
+from importlib import resources
+from typing import Any, NamedTuple
+
+from lark import Lark, Token, Transformer
+from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+
+from carebook.pddl.checks import Spots, check_domain, check_problem
+from carebook.pddl.errors import PddlError
+from carebook.pddl.model import (
+    Action,
+    And,
+    Atom,
+    Domain,
+    Forall,
+    Not,
+    OneOf,
+    Or,
+    Pos,
+    PredicateDecl,
+    Problem,
+    TypedName,
+    Unknown,
+    When,
+)
+from carebook.pddl.writer import write_formula
+
+__all__ = ["load_domain", "load_problem", "parse_domain", "parse_problem"]
+
+# The file name and the Spots table of the parse running in this thread: the lark parser
+# (and its inline transformer) is built once and shared.
+_current = threading.local()
+
+
+class _Section(NamedTuple):
+    """One ``(:keyword ...)`` part of a define, or one ``:keyword value`` of an action."""
+
+    kind: str
+    keyword: Token
+    value: Any
+
+
+class _Mark(NamedTuple):
+    """``- type`` inside a typed list."""
+
+    type: str
+    pos: Pos
+
+
+_EMPTY = object()  # "()" where a formula may be left out
+
+
+def _at(token: Token) -> Pos:
+    return Pos(_current.file, token.line or 1, token.column or 1)
+
+
+def _low(token: Token) -> str:
+    return str(token).lower()
+
+
+def _group(items: list[Any]) -> tuple[TypedName, ...]:
+    """Group a flat typed list ``a b - t c`` into typed names (untyped: ``object``)."""
+    spots: Spots = _current.spots
+    out: list[TypedName] = []
+    pending: list[Token] = []
+    for item in items:
+        if isinstance(item, Token):
+            pending.append(item)
+            continue
+        if not pending:
+            raise PddlError(
+                f"'- {item.type}' must follow the names it gives a type to",
+                item.pos.file, item.pos.line, item.pos.column,
+            )
+        for token in pending:
+            typed = TypedName(_low(token), item.type, _at(token))
+            spots.put(typed, item.pos)
+            out.append(typed)
+        pending = []
+    out.extend(TypedName(_low(token), "object", _at(token)) for token in pending)
+    return tuple(out)
+
+
+def _once(parts: list[_Section], where: str) -> dict[str, _Section]:
+    """Index sections by kind; a kind given twice is an error at its second keyword."""
+    seen: dict[str, _Section] = {}
+    for part in parts:
+        if part.kind in seen:
+            pos = _at(part.keyword)
+            raise PddlError(
+                f"{where} has two :{part.kind} parts", pos.file, pos.line, pos.column
+            )
+        seen[part.kind] = part
+    return seen
+
+
+def _value(seen: dict[str, _Section], kind: str, default: Any) -> Any:
+    return seen[kind].value if kind in seen else default
+
+
+class _Build(Transformer):
+    """Inline callbacks: lark calls one per reduced rule with the rule's children."""
+
+    # -- typed lists -------------------------------------------------------------------
+    def typed_names(self, c: list[Any]) -> tuple[TypedName, ...]:
+        return _group(c)
+
+    typed_vars = typed_names
+
+    def type_mark(self, c: list[Any]) -> _Mark:
+        return _Mark(_low(c[0]), _at(c[0]))
+
+    def either(self, c: list[Any]) -> None:
+        pos = _at(c[1])
+        raise PddlError(
+            "'either' types are not supported: declare a common parent type instead",
+            pos.file, pos.line, pos.column,
+        )
+
+    # -- formulas ----------------------------------------------------------------------
+    def atom(self, c: list[Token]) -> Atom:
+        node = Atom(_low(c[1]), tuple(_low(t) for t in c[2:]), _at(c[0]))
+        _current.spots.put(node, *(_at(t) for t in c[1:]))
+        return node
+
+    def and_f(self, c: list[Any]) -> And:
+        return And(tuple(c[2:]), _at(c[0]))
+
+    def or_f(self, c: list[Any]) -> Or:
+        return Or(tuple(c[2:]), _at(c[0]))
+
+    def oneof_f(self, c: list[Any]) -> OneOf:
+        return OneOf(tuple(c[2:]), _at(c[0]))
+
+    def not_f(self, c: list[Any]) -> Not:
+        return Not(c[2], _at(c[0]))
+
+    def unknown_f(self, c: list[Any]) -> Unknown:
+        return Unknown(c[2], _at(c[0]))
+
+    def forall_f(self, c: list[Any]) -> Forall:
+        return Forall(c[3], c[4], _at(c[0]))
+
+    def when_f(self, c: list[Any]) -> When:
+        return When(c[2], c[3], _at(c[0]))
+
+    def empty(self, c: list[Any]) -> object:
+        return _EMPTY
+
+    # -- domain ------------------------------------------------------------------------
+    def requirements(self, c: list[Token]) -> _Section:
+        return _Section("requirements", c[1], tuple(_low(t) for t in c[2:]))
+
+    def types(self, c: list[Any]) -> _Section:
+        return _Section("types", c[1], c[2])
+
+    def constants(self, c: list[Any]) -> _Section:
+        return _Section("constants", c[1], c[2])
+
+    def predicates(self, c: list[Any]) -> _Section:
+        return _Section("predicates", c[1], tuple(c[2:]))
+
+    def predicate_decl(self, c: list[Any]) -> PredicateDecl:
+        node = PredicateDecl(_low(c[1]), c[2], _at(c[0]))
+        _current.spots.put(node, _at(c[1]))
+        return node
+
+    def parameters(self, c: list[Any]) -> _Section:
+        return _Section("parameters", c[0], c[2])
+
+    def precondition(self, c: list[Any]) -> _Section:
+        return _Section("precondition", c[0], None if c[1] is _EMPTY else c[1])
+
+    def effect(self, c: list[Any]) -> _Section:
+        return _Section("effect", c[0], None if c[1] is _EMPTY else c[1])
+
+    def observe(self, c: list[Any]) -> _Section:
+        return _Section("observe", c[0], None if c[1] is _EMPTY else c[1])
+
+    def action(self, c: list[Any]) -> Action:
+        name = _low(c[2])
+        seen = _once(c[3:], f"action '{name}'")
+        observe = _value(seen, "observe", None)
+        if observe is not None and not isinstance(observe, Atom):
+            pos = observe.pos
+            raise PddlError(
+                f":observe of action '{name}' must be a single positive atom such as "
+                f"(is_on ?s), got {write_formula(observe)}",
+                pos.file, pos.line, pos.column,
+            )
+        node = Action(
+            name,
+            _value(seen, "parameters", ()),
+            _value(seen, "precondition", None),
+            _value(seen, "effect", None),
+            observe,
+            _at(c[0]),
+        )
+        _current.spots.put(node, _at(c[2]))
+        return node
+
+    def domain(self, c: list[Any]) -> Domain:
+        name = _low(c[2])
+        actions = tuple(part for part in c[3:] if isinstance(part, Action))
+        seen = _once([part for part in c[3:] if isinstance(part, _Section)], f"domain '{name}'")
+        typed = _value(seen, "types", ())
+        _current.spots.type_decls = tuple((t.pos, _current.spots.at(t)) for t in typed)
+        node = Domain(
+            name,
+            _value(seen, "requirements", ()),
+            tuple((t.name, t.type) for t in typed),
+            _value(seen, "constants", ()),
+            _value(seen, "predicates", ()),
+            actions,
+            _at(c[0]),
+        )
+        _current.spots.put(node, _at(c[2]))
+        return node
+
+    # -- problem -----------------------------------------------------------------------
+    def problem_domain(self, c: list[Token]) -> _Section:
+        return _Section("domain", c[1], c[2])
+
+    def objects(self, c: list[Any]) -> _Section:
+        return _Section("objects", c[1], c[2])
+
+    def init(self, c: list[Any]) -> _Section:
+        return _Section("init", c[1], tuple(c[2:]))
+
+    def goal(self, c: list[Any]) -> _Section:
+        return _Section("goal", c[1], None if c[2] is _EMPTY else c[2])
+
+    def problem(self, c: list[Any]) -> Problem:
+        name = _low(c[2])
+        seen = _once(c[3:], f"problem '{name}'")
+        if "domain" not in seen:
+            pos = _at(c[0])
+            raise PddlError(
+                f"problem '{name}' does not say its domain: expected (:domain NAME)",
+                pos.file, pos.line, pos.column,
+            )
+        domain_token = seen["domain"].value
+        node = Problem(
+            name,
+            _low(domain_token),
+            _value(seen, "objects", ()),
+            _value(seen, "init", ()),
+            _value(seen, "goal", None),
+            _value(seen, "requirements", ()),
+            _at(c[0]),
+        )
+        _current.spots.put(node, _at(c[2]), _at(domain_token))
+        return node
+
+
+@cache
+def _lark() -> Lark:
+    grammar = resources.files("carebook.pddl").joinpath("grammar.lark").read_text("utf-8")
+    return Lark(
+        grammar, parser="lalr", lexer="contextual", start=["domain", "problem"],
+        transformer=_Build(), maybe_placeholders=False,
+    )
+
+
+# -- syntax errors in words ------------------------------------------------------------
+
+_WORDS = {
+    "LP": "'('", "RPAR": "')'", "NAME": "a name", "VARIABLE": "a variable such as ?x",
+    "MINUS": "'-'", "COMMA": "','", "REQ_KEY": "a requirement such as :typing",
+    "$END": "the end of the file",
+}
+
+
+def _word(terminal: str) -> str:
+    if terminal in _WORDS:
+        return _WORDS[terminal]
+    if terminal.startswith("K_"):
+        return f"':{terminal[2:].lower()}'"
+    return f"'{terminal.strip('_').lower()}'"
+
+
+def _expected(terminals: set[str] | frozenset[str]) -> str:
+    order = list(_WORDS)
+    words = [_word(t) for t in sorted(terminals, key=lambda t: (t in order, t))]
+    if len(words) <= 1:
+        return "".join(words) or "nothing more"
+    return ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def _describe(token: Token) -> str:
+    if token.type == "NAME":
+        return f"name '{token}'"
+    if token.type == "VARIABLE":
+        return f"variable '{token}'"
+    return f"'{token}'"
+
+
+def _hint(token: Token, start: str) -> str:
+    if token.type == "_PROBLEM" and start == "domain":
+        return " (this is a problem, not a domain)"
+    if token.type == "_DOMAIN" and start == "problem":
+        return " (this is a domain, not a problem)"
+    return ""
+
+
+def _syntax_error(err: UnexpectedInput, text: str, file: str, start: str) -> PddlError:
+    """Translate a lark error into a located :class:`PddlError` saying what was expected."""
+    if isinstance(err, UnexpectedToken):
+        token, expected = err.token, _expected(err.expected)
+        if token.type == "$END":
+            stack = getattr(err.state, "value_stack", ()) or ()
+            opened = [t for t in stack if isinstance(t, Token) and t.type == "LP"]
+            if opened:
+                lp = opened[-1]
+                return PddlError(
+                    f"unexpected end of file: the '(' opened here is never closed "
+                    f"(expected {expected})", file, lp.line, lp.column,
+                )
+            return PddlError(
+                f"unexpected end of file, expected {expected}", file, token.line or 1,
+                token.column or 1,
+            )
+        return PddlError(
+            f"unexpected {_describe(token)}, expected {expected}{_hint(token, start)}",
+            file, token.line, token.column,
+        )
+    if isinstance(err, UnexpectedCharacters):
+        char = text[err.pos_in_stream] if 0 <= err.pos_in_stream < len(text) else "?"
+        return PddlError(
+            f"unexpected character {char!r}, expected {_expected(err.allowed or set())}",
+            file, err.line, err.column,
+        )
+    return PddlError(f"cannot read this PDDL: {err}", file, getattr(err, "line", None),
+                     getattr(err, "column", None))
+
+
+def _parse(text: str, file: str, start: str) -> tuple[Any, Spots]:
+    if isinstance(text, bytes | bytearray):
+        try:
+            text = bytes(text).decode("utf-8")
+        except UnicodeDecodeError as err:
+            raise PddlError(f"not UTF-8 text: {err.reason}", file) from None
+    _current.file, _current.spots = file, Spots()
+    spots = _current.spots
+    try:
+        return _lark().parse(text, start=start), spots
+    except UnexpectedInput as err:
+        raise _syntax_error(err, text, file, start) from None
+    except LarkError as err:
+        raise PddlError(f"cannot read this PDDL: {err}", file) from None
+    finally:
+        _current.file, _current.spots = None, None
+
+
+def _checked(run: Any, file: str) -> None:
+    try:
+        run()
+    except RecursionError:
+        raise PddlError("formulas are nested too deeply to check", file) from None
+
+
+# -- public API ------------------------------------------------------------------------
+
+
+def parse_domain(text: str, file: str = "<string>", *, check: bool = True) -> Domain:
+    """Parse a domain and (unless ``check=False``) check it is consistent.
+
+    Parameters
+    ----------
+    text
+        The PDDL text of one ``(define (domain ...) ...)``.
+    file
+        Name used in error messages.
+    check
+        Run the semantic checks of :func:`carebook.pddl.checks.check_domain`.
+
+    Raises
+    ------
+    PddlError
+        With file, line and column, for any syntax or semantic mistake.
+    """
+    domain, spots = _parse(text, file, "domain")
+    if check:
+        _checked(lambda: check_domain(domain, spots), file)
+    return domain
+
+
+def parse_problem(
+    text: str, file: str = "<string>", domain: Domain | None = None, *, check: bool = True
+) -> Problem:
+    """Parse a problem; with ``domain``, also check it against that domain.
+
+    Without a domain only what the problem alone decides is checked (duplicate
+    objects, variables outside a ``forall``, where ``oneof``/``unknown`` may stand).
+    """
+    problem, spots = _parse(text, file, "problem")
+    if check:
+        _checked(lambda: check_problem(problem, domain, spots), file)
+    return problem
+
+
+def _read(path: str | os.PathLike[str]) -> tuple[str, str]:
+    name = os.fspath(path)
+    try:
+        with open(name, encoding="utf-8") as handle:
+            return handle.read(), name
+    except UnicodeDecodeError as err:
+        raise PddlError(f"not UTF-8 text: {err.reason}", name) from None
+    except OSError as err:
+        raise PddlError(f"cannot read the file: {err.strerror or err}", name) from None
+
+
+def load_domain(path: str | os.PathLike[str], *, check: bool = True) -> Domain:
+    """Read and parse a domain file (errors name the file)."""
+    text, name = _read(path)
+    return parse_domain(text, name, check=check)
+
+
+def load_problem(
+    path: str | os.PathLike[str], domain: Domain | None = None, *, check: bool = True
+) -> Problem:
+    """Read and parse a problem file, checked against ``domain`` when given."""
+    text, name = _read(path)
+    return parse_problem(text, name, domain, check=check)
+
