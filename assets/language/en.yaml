@@ -1,0 +1,39 @@
+# Plain-language wording of care-protocol actions, observations and objects, for the
+# caregiver's view of a plan (`carebook plan --format plain`).  Placeholders name the
+# action's (or predicate's) parameters without the "?": {msg} is ?msg.  An action or
+# object missing here falls back to a readable form of its PDDL name, so a new protocol
+# needs only new entries here, never code.
+actions:
+  search_and_approach_person_success: "The robot looks for the person and goes to them."
+  search_and_approach_person_fail: "The robot looks for the person and goes to them."
+  notify: "The robot gives the message {msg}."
+  check_sensor_on: "The robot checks {ss}."
+  check_sensor_off: "The robot checks {ss}."
+  confirm_safe: "The robot sees on {ss} that all is well."
+  call_caregiver: "The robot calls you ({pmsg})."
+  call_caregiver_person_not_found: "The robot calls you ({pmsg})."
+  show_video: "The robot shows {v}."
+  call_emergency: "The robot calls {e} as well."
+observations:
+  person_is_approached: {"true": "it finds the person", "false": "it cannot find the person"}
+  person_is_not_approached: {"true": "it cannot find the person", "false": "it finds the person"}
+  is_on: {"true": "{ss} is on", "false": "{ss} is off"}
+  is_off: {"true": "{ss} is off", "false": "{ss} is on"}
+  is_on door_after_request: {"true": "the door is still open", "false": "the door is closed"}
+  is_off door_after_request: {"true": "the door is closed", "false": "the door is still open"}
+  is_on door_after_video: {"true": "the door is still open", "false": "the door is closed"}
+  is_off door_after_video: {"true": "the door is closed", "false": "the door is still open"}
+  is_on mediciness: {"true": "the medication has been taken", "false": "the medication has not been taken"}
+  is_off mediciness: {"true": "the medication has not been taken", "false": "the medication has been taken"}
+objects:
+  mediciness: "the medication sensor"
+  medicine_robot_msg: "“It is time to take your medication”"
+  medicine_phone_msg: "“The medication has not been taken”"
+  person_not_found_phone_msg: "“I cannot find the person”"
+  wandering_robot_msg: "“Please do not go out at night”"
+  wandering_phone_msg: "“The person is trying to go out at night”"
+  caregiver_video: "your pre-recorded video"
+  door_after_request: "the front door"
+  door_after_video: "the front door"
+  caregiver: "you"
+  emergency: "emergency personnel"

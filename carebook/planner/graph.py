@@ -1,0 +1,184 @@
+"""The plan graph: a contingent plan as a DAG (identical belief states share a node).
+
+A node holds one grounded action (``"notify medicine_robot_msg"``).  A sensing node
+observes a fluent and has two successors, ``true`` and ``false``; any other node has
+``next``.  A successor is a node id or ``"goal"``.  This is the data every renderer,
+validator, executive and exporter reads (DESIGN, "Contracts between rooms": PlanTree).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from functools import cache
+
+GOAL = "goal"
+STATUSES = ("solved", "unsolvable", "timeout")
+
+
+@dataclass(frozen=True)
+class PlanNode:
+    """One step of a contingent plan."""
+
+    id: str
+    action: str
+    observe: str | None = None
+    true: str | None = None
+    false: str | None = None
+    next: str | None = None
+
+    @property
+    def is_sensing(self) -> bool:
+        return self.observe is not None
+
+    @property
+    def schema(self) -> str:
+        """The action's schema name (the grounded name without arguments)."""
+        return self.action.split(" ", 1)[0]
+
+    @property
+    def args(self) -> tuple[str, ...]:
+        return tuple(self.action.split(" ")[1:])
+
+    def successors(self) -> list[tuple[bool | None, str]]:
+        """``[(True, id), (False, id)]`` for sensing nodes, ``[(None, id)]`` otherwise."""
+        if self.is_sensing:
+            return [(True, self.true or GOAL), (False, self.false or GOAL)]
+        return [(None, self.next or GOAL)]
+
+    def to_json(self) -> dict[str, str]:
+        if self.is_sensing:
+            return {"action": self.action, "observe": str(self.observe),
+                    "true": str(self.true), "false": str(self.false)}
+        return {"action": self.action, "next": str(self.next)}
+
+
+@dataclass
+class PlanGraph:
+    """A contingent plan, or the reason there is none.
+
+    Attributes
+    ----------
+    status
+        ``"solved"``, ``"unsolvable"`` or ``"timeout"``.
+    root
+        Id of the first node (``"goal"`` if the goal holds initially; ``None`` unless solved).
+    nodes
+        Node id -> :class:`PlanNode`.
+    seconds
+        Planning time (grounding included).
+    reason
+        For an unsolved status: one sentence saying which limit or what is missing.
+    stats
+        Search figures (expanded belief states, worlds ...), for benchmarks.
+    """
+
+    status: str
+    root: str | None = None
+    nodes: dict[str, PlanNode] = field(default_factory=dict)
+    seconds: float = 0.0
+    reason: str = ""
+    stats: dict[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.status not in STATUSES:
+            raise ValueError(f"status must be one of {STATUSES}, got {self.status!r}")
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+    def __len__(self) -> int:
+        return len(self.nodes)
+
+    def node(self, node_id: str) -> PlanNode:
+        return self.nodes[node_id]
+
+    def walk(self) -> Iterator[PlanNode]:
+        """Every node once, in breadth-first order from the root."""
+        if self.root is None or self.root == GOAL:
+            return
+        seen, queue = {self.root}, [self.root]
+        while queue:
+            node = self.nodes[queue.pop(0)]
+            yield node
+            for _, child in node.successors():
+                if child != GOAL and child not in seen:
+                    seen.add(child)
+                    queue.append(child)
+
+    def tree_leaves(self) -> int:
+        """How many leaves the same plan has when written out as a tree."""
+        if self.root is None:
+            return 0
+
+        @cache
+        def leaves(node_id: str) -> int:
+            if node_id == GOAL:
+                return 1
+            return sum(leaves(child) for _, child in self.nodes[node_id].successors())
+
+        return leaves(self.root)
+
+    def branches(self) -> list[list[tuple[str, bool | None]]]:
+        """Every root-to-goal path as ``[(action, observed value or None), ...]``.
+
+        Exponential in the number of sensing steps on a path; meant for small plans.
+        """
+        out: list[list[tuple[str, bool | None]]] = []
+
+        def descend(node_id: str, path: list[tuple[str, bool | None]]) -> None:
+            if node_id == GOAL:
+                out.append(path)
+                return
+            node = self.nodes[node_id]
+            for value, child in node.successors():
+                descend(child, [*path, (node.action, value)])
+
+        if self.root is not None:
+            descend(self.root, [])
+        return out
+
+    # -- JSON (the schema other tools read) -----------------------------------------
+    def to_json(self) -> dict:
+        """``{"status", "seconds", "root", "nodes"}`` exactly (issue 2's schema)."""
+        return {
+            "status": self.status,
+            "seconds": round(self.seconds, 6),
+            "root": self.root,
+            "nodes": {node.id: node.to_json() for node in self.walk()},
+        }
+
+    def dumps(self, indent: int | None = 2) -> str:
+        return json.dumps(self.to_json(), indent=indent)
+
+    @classmethod
+    def from_json(cls, data: dict) -> PlanGraph:
+        """Rebuild a graph from :meth:`to_json` output."""
+        nodes = {
+            node_id: PlanNode(node_id, body["action"], body.get("observe"), body.get("true"),
+                              body.get("false"), body.get("next"))
+            for node_id, body in data.get("nodes", {}).items()
+        }
+        return cls(data["status"], data.get("root"), nodes, float(data.get("seconds", 0.0)))
+
+    def same_plan(self, other: PlanGraph) -> bool:
+        """True if both graphs describe the same plan (node ids may differ)."""
+        if self.status != other.status:
+            return False
+        mapping: dict[str, str] = {}
+
+        def match(a: str | None, b: str | None) -> bool:
+            if a == GOAL or b == GOAL or a is None or b is None:
+                return a == b
+            if a in mapping:
+                return mapping[a] == b
+            mapping[a] = b
+            x, y = self.nodes[a], other.nodes[b]
+            if (x.action, x.observe) != (y.action, y.observe):
+                return False
+            return all(match(ca, cb) for (_, ca), (_, cb)
+                       in zip(x.successors(), y.successors(), strict=True))
+
+        return match(self.root, other.root)

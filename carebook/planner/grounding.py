@@ -1,0 +1,371 @@
+"""Grounding a contingent PDDL task into propositional form.
+
+Every action schema is instantiated over the typed objects; atoms whose truth never
+changes (their predicate is in no effect and they are not uncertain initially) are
+*static* and evaluated away, which prunes most groundings.  What remains is a
+:class:`GroundTask`: fluent atoms numbered ``0..n-1``, a world is an ``int`` bit mask of
+the true fluents, conditions are small compiled trees evaluated per world, and the
+initial belief is the list of worlds allowed by ``unknown``/``oneof``/``or``
+(seed 000, Figure 3; Hoffmann & Brafman 2005, Contingent-FF's initial-state semantics).
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+
+from carebook.pddl import (
+    Action,
+    And,
+    Atom,
+    Domain,
+    Forall,
+    Formula,
+    Not,
+    OneOf,
+    Or,
+    Problem,
+    TypedName,
+    Unknown,
+    When,
+)
+
+#: A compiled condition: ("true",) ("false",) ("atom", i) ("not", c) ("and", cs) ("or", cs)
+Condition = tuple
+
+
+@dataclass(frozen=True)
+class ConditionalEffect:
+    """``when condition: world := (world & ~delete) | add`` (applied per world)."""
+
+    condition: Condition
+    add: int
+    delete: int
+
+
+@dataclass(frozen=True)
+class GroundAction:
+    """One instantiated action.
+
+    ``name`` is the grounded name with its arguments separated by single spaces, e.g.
+    ``"notify medicine_robot_msg"``; ``observe`` is the fluent index it senses, if any.
+    """
+
+    name: str
+    schema: str
+    args: tuple[str, ...]
+    precondition: Condition
+    effects: tuple[ConditionalEffect, ...]
+    observe: int | None = None
+
+    @property
+    def is_sensing(self) -> bool:
+        return self.observe is not None
+
+
+@dataclass
+class GroundTask:
+    """A grounded contingent task: fluents, actions, initial worlds and goal."""
+
+    atoms: list[str]
+    actions: list[GroundAction]
+    initial_worlds: list[int]
+    goal: Condition
+    atom_index: dict[str, int] = field(default_factory=dict)
+
+    def atom_name(self, index: int) -> str:
+        return self.atoms[index]
+
+    def describe_world(self, world: int) -> list[str]:
+        """The true fluents of a world, by name."""
+        return [a for i, a in enumerate(self.atoms) if world >> i & 1]
+
+
+def holds(condition: Condition, world: int) -> bool:
+    """Evaluate a compiled condition in one world (a bit mask of true fluents)."""
+    kind = condition[0]
+    if kind == "atom":
+        return bool(world >> condition[1] & 1)
+    if kind == "and":
+        return all(holds(c, world) for c in condition[1])
+    if kind == "or":
+        return any(holds(c, world) for c in condition[1])
+    if kind == "not":
+        return not holds(condition[1], world)
+    return kind == "true"
+
+
+def apply_effects(action: GroundAction, world: int) -> int:
+    """The successor of ``world``: conditions are read in the old world, deletes first."""
+    add = delete = 0
+    for effect in action.effects:
+        if holds(effect.condition, world):
+            add |= effect.add
+            delete |= effect.delete
+    return (world & ~delete) | add
+
+
+def _atom_key(predicate: str, args: Sequence[str]) -> str:
+    return " ".join((predicate, *args))
+
+
+class _Grounder:
+    """Instantiates formulas of one domain/problem pair (see :func:`ground`)."""
+
+    def __init__(self, domain: Domain, problem: Problem) -> None:
+        self.domain = domain
+        self.problem = problem
+        parents = domain.type_parent()
+        self.objects_of: dict[str, list[str]] = {t: [] for t in parents}
+        for obj in (*domain.constants, *problem.objects):
+            kind = obj.type
+            seen: set[str] = set()
+            while kind not in seen:
+                seen.add(kind)
+                bucket = self.objects_of.setdefault(kind, [])
+                if obj.name not in bucket:
+                    bucket.append(obj.name)
+                kind = parents.get(kind, "object")
+        self.effect_predicates = {
+            atom.predicate for action in domain.actions for atom in _effect_atoms(action.effect)
+        }
+        self.known_true: set[str] = set()
+        self.uncertain: set[str] = set()
+        self.constraints: list[tuple[str, tuple[Formula, ...]]] = []
+        for fact in problem.init:
+            if isinstance(fact, Atom):
+                self.known_true.add(_atom_key(fact.predicate, fact.args))
+            elif isinstance(fact, Unknown):
+                self.uncertain.add(_atom_key(fact.atom.predicate, fact.atom.args))
+            elif isinstance(fact, OneOf | Or):
+                kind = "oneof" if isinstance(fact, OneOf) else "or"
+                self.constraints.append((kind, fact.parts))
+                for part in fact.parts:
+                    for atom in _formula_atoms(part):
+                        self.uncertain.add(_atom_key(atom.predicate, atom.args))
+            elif isinstance(fact, Not):
+                continue  # closed world: a negated init fact is simply not true
+        self.atom_index: dict[str, int] = {}
+        self.atoms: list[str] = []
+
+    # -- atoms ----------------------------------------------------------------------
+    def is_fluent(self, key: str, predicate: str) -> bool:
+        return predicate in self.effect_predicates or key in self.uncertain
+
+    def fluent(self, key: str) -> int:
+        index = self.atom_index.get(key)
+        if index is None:
+            index = self.atom_index[key] = len(self.atoms)
+            self.atoms.append(key)
+        return index
+
+    def bindings(self, params: Sequence[TypedName]) -> Iterator[dict[str, str]]:
+        names = [p.name for p in params]
+        pools = [self.objects_of.get(p.type, []) for p in params]
+        for combo in itertools.product(*pools):
+            yield dict(zip(names, combo, strict=True))
+
+    # -- conditions -----------------------------------------------------------------
+    def condition(self, formula: Formula | None, binding: dict[str, str]) -> Condition:
+        """Compile a condition, folding static atoms to true/false."""
+        if formula is None:
+            return ("true",)
+        if isinstance(formula, Atom):
+            args = tuple(binding.get(a, a) for a in formula.args)
+            key = _atom_key(formula.predicate, args)
+            if self.is_fluent(key, formula.predicate):
+                return ("atom", self.fluent(key))
+            return ("true",) if key in self.known_true else ("false",)
+        if isinstance(formula, Not):
+            inner = self.condition(formula.arg, binding)
+            if inner[0] in ("true", "false"):
+                return ("false",) if inner[0] == "true" else ("true",)
+            return ("not", inner)
+        if isinstance(formula, And | Or):
+            return _junction(
+                "and" if isinstance(formula, And) else "or",
+                [self.condition(p, binding) for p in formula.parts],
+            )
+        if isinstance(formula, Forall):
+            parts = [self.condition(formula.body, {**binding, **extra})
+                     for extra in self.bindings(formula.params)]
+            return _junction("and", parts)
+        raise TypeError(f"not a condition: {formula!r}")
+
+    # -- effects --------------------------------------------------------------------
+    def effects(
+        self, formula: Formula | None, binding: dict[str, str], condition: Condition = ("true",)
+    ) -> list[ConditionalEffect]:
+        """Flatten an effect into conditional add/delete masks."""
+        if formula is None:
+            return []
+        if isinstance(formula, And):
+            return [e for part in formula.parts for e in self.effects(part, binding, condition)]
+        if isinstance(formula, Forall):
+            return [e for extra in self.bindings(formula.params)
+                    for e in self.effects(formula.body, {**binding, **extra}, condition)]
+        if isinstance(formula, When):
+            inner = _junction("and", [condition, self.condition(formula.condition, binding)])
+            if inner[0] == "false":
+                return []
+            return self.effects(formula.effect, binding, inner)
+        negative = isinstance(formula, Not)
+        atom = formula.arg if negative else formula
+        if not isinstance(atom, Atom):
+            raise TypeError(f"not an effect: {formula!r}")
+        args = tuple(binding.get(a, a) for a in atom.args)
+        mask = 1 << self.fluent(_atom_key(atom.predicate, args))
+        return [ConditionalEffect(condition, 0, mask) if negative
+                else ConditionalEffect(condition, mask, 0)]
+
+    def action(self, schema: Action, binding: dict[str, str]) -> GroundAction | None:
+        precondition = self.condition(schema.precondition, binding)
+        if precondition[0] == "false":
+            return None
+        args = tuple(binding[p.name] for p in schema.parameters)
+        observe = None
+        if schema.observe is not None:
+            obs_args = tuple(binding.get(a, a) for a in schema.observe.args)
+            observe = self.fluent(_atom_key(schema.observe.predicate, obs_args))
+        effects = _merge_effects(self.effects(schema.effect, binding))
+        return GroundAction(" ".join((schema.name, *args)), schema.name, args, precondition,
+                            effects, observe)
+
+
+def ground(domain: Domain, problem: Problem) -> GroundTask:
+    """Ground ``problem`` against ``domain``.
+
+    Parameters
+    ----------
+    domain, problem
+        Parsed PDDL (see :mod:`carebook.pddl`).
+
+    Returns
+    -------
+    GroundTask
+        Fluents, reachable-by-static-precondition actions, the initial worlds and the goal.
+    """
+    g = _Grounder(domain, problem)
+    actions = []
+    for schema in domain.actions:
+        for binding in g.bindings(schema.parameters):
+            grounded = g.action(schema, binding)
+            if grounded is not None:
+                actions.append(grounded)
+    goal = g.condition(problem.goal, {})
+    base = 0
+    for key in sorted(g.known_true):
+        if key in g.atom_index and key not in g.uncertain:
+            base |= 1 << g.atom_index[key]
+    for key in sorted(g.uncertain):
+        g.fluent(key)
+    constraints = [(kind, [g.condition(p, {}) for p in parts]) for kind, parts in g.constraints]
+    unknown = sorted(g.atom_index[k] for k in g.uncertain)
+    worlds = list(_initial_worlds(base, unknown, constraints))
+    return GroundTask(g.atoms, actions, worlds, goal, g.atom_index)
+
+
+def _initial_worlds(
+    base: int, unknown: list[int], constraints: list[tuple[str, list[Condition]]]
+) -> Iterator[int]:
+    """Enumerate every assignment of the unknown fluents that satisfies the constraints.
+
+    ``oneof``: exactly one part holds; ``or``: at least one does.  Backtracking over the
+    unknown fluents checks each constraint as soon as all its fluents are assigned.
+    """
+    order = {atom: position for position, atom in enumerate(unknown)}
+    ready_at: dict[int, list[tuple[str, list[Condition]]]] = {}
+    for kind, parts in constraints:
+        atoms = {a for part in parts for a in _condition_atoms(part)}
+        last = max((order[a] for a in atoms if a in order), default=-1)
+        ready_at.setdefault(last, []).append((kind, parts))
+
+    def satisfied(world: int, position: int) -> bool:
+        for kind, parts in ready_at.get(position, ()):
+            count = sum(holds(p, world) for p in parts)
+            if (kind == "oneof" and count != 1) or (kind == "or" and count < 1):
+                return False
+        return True
+
+    if not satisfied(base, -1):
+        return
+
+    def extend(position: int, world: int) -> Iterator[int]:
+        if position == len(unknown):
+            yield world
+            return
+        for value in (0, 1):
+            candidate = world | (value << unknown[position])
+            if satisfied(candidate, position):
+                yield from extend(position + 1, candidate)
+
+    yield from extend(0, base)
+
+
+def _junction(kind: str, parts: list[Condition]) -> Condition:
+    absorbing, neutral = ("false", "true") if kind == "and" else ("true", "false")
+    kept = []
+    for part in parts:
+        if part[0] == absorbing:
+            return (absorbing,)
+        if part[0] == neutral:
+            continue
+        kept.extend(part[1] if part[0] == kind else [part])
+    if not kept:
+        return (neutral,)
+    return kept[0] if len(kept) == 1 else (kind, tuple(kept))
+
+
+def _merge_effects(effects: list[ConditionalEffect]) -> tuple[ConditionalEffect, ...]:
+    """Merge effects that share a condition (keeps unconditional effects in one mask)."""
+    merged: dict[Condition, list[int]] = {}
+    for effect in effects:
+        masks = merged.setdefault(effect.condition, [0, 0])
+        masks[0] |= effect.add
+        masks[1] |= effect.delete
+    return tuple(ConditionalEffect(c, add, delete) for c, (add, delete) in merged.items())
+
+
+def _condition_atoms(condition: Condition) -> Iterator[int]:
+    if condition[0] == "atom":
+        yield condition[1]
+    elif condition[0] in ("and", "or"):
+        for part in condition[1]:
+            yield from _condition_atoms(part)
+    elif condition[0] == "not":
+        yield from _condition_atoms(condition[1])
+
+
+def _formula_atoms(formula: Formula | None) -> Iterator[Atom]:
+    if formula is None:
+        return
+    if isinstance(formula, Atom):
+        yield formula
+    elif isinstance(formula, Not | Forall):
+        yield from _formula_atoms(formula.arg if isinstance(formula, Not) else formula.body)
+    elif isinstance(formula, When):
+        yield from _formula_atoms(formula.condition)
+        yield from _formula_atoms(formula.effect)
+    elif isinstance(formula, Unknown):
+        yield formula.atom
+    elif isinstance(formula, And | Or | OneOf):
+        for part in formula.parts:
+            yield from _formula_atoms(part)
+
+
+def _effect_atoms(formula: Formula | None) -> Iterator[Atom]:
+    """Atoms an effect may change (not those only read in ``when`` conditions)."""
+    if formula is None:
+        return
+    if isinstance(formula, Atom):
+        yield formula
+    elif isinstance(formula, Not):
+        yield from _effect_atoms(formula.arg)
+    elif isinstance(formula, Forall):
+        yield from _effect_atoms(formula.body)
+    elif isinstance(formula, When):
+        yield from _effect_atoms(formula.effect)
+    elif isinstance(formula, And):
+        for part in formula.parts:
+            yield from _effect_atoms(part)

@@ -1,0 +1,83 @@
+"""The command line: exit codes, the JSON schema, figures, no tracebacks for bad input."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from carebook import pddl_path
+from carebook.cli import main
+
+
+def run(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.mark.parametrize("protocol", ["medication", "wandering"])
+def test_plan_json_is_solved_in_the_schema(capsys, protocol):
+    code, out, _ = run(capsys, "plan", pddl_path(protocol, "domain.pddl"),
+                       pddl_path(protocol, "problem.pddl"), "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert data["status"] == "solved" and data["root"] == "n0"
+    assert all(" " not in key for key in data["nodes"])
+
+
+def test_plan_plain_and_figure(capsys, tmp_path):
+    figure = tmp_path / "plan.svg"
+    code, out, _ = run(capsys, "plan", pddl_path("medication", "domain.pddl"),
+                       pddl_path("medication", "problem.pddl"), "--format", "plain",
+                       "--figure", figure)
+    assert code == 0
+    assert out.startswith("1. The robot looks for the person")
+    svg = figure.read_text()
+    assert svg.lstrip().startswith("<?xml") and "</svg>" in svg
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temp left
+
+
+def test_broken_pddl_exits_2_with_position(capsys, tmp_path):
+    broken = tmp_path / "domain.pddl"
+    text = pddl_path("medication", "domain.pddl").read_text()
+    broken.write_text(text.replace("(notified ?msg)))", "(notifed ?msg)))"))
+    code, _, err = run(capsys, "plan", broken, pddl_path("medication", "problem.pddl"))
+    assert code == 2
+    assert "Traceback" not in err
+    line = next(i for i, row in enumerate(broken.read_text().splitlines(), 1)
+                if "(notifed ?msg)" in row)
+    assert f"{broken}:{line}:" in err
+    assert "notifed" in err
+
+
+def test_missing_file_exits_2(capsys, tmp_path):
+    code, _, err = run(capsys, "plan", tmp_path / "nope.pddl", tmp_path / "nope2.pddl")
+    assert code == 2 and "nope.pddl" in err
+
+
+def test_unsolvable_exits_1_with_a_sentence(capsys, tmp_path):
+    problem = tmp_path / "problem.pddl"
+    text = pddl_path("medication", "problem.pddl").read_text()
+    problem.write_text(text.replace("(phonemessage_about_person person_not_found_phone_msg)", ""))
+    code, out, _ = run(capsys, "plan", pddl_path("medication", "domain.pddl"), problem)
+    assert code == 1
+    assert out.startswith("The problem has no plan")
+
+
+def test_bad_figure_suffix_is_a_clean_error(capsys, tmp_path):
+    code, _, err = run(capsys, "plan", pddl_path("medication", "domain.pddl"),
+                       pddl_path("medication", "problem.pddl"), "--figure", tmp_path / "x.txt")
+    assert code == 2 and ".svg" in err
+
+
+def test_demo_writes_plans_and_figures(capsys, tmp_path):
+    code, out, _ = run(capsys, "demo", "--out", tmp_path)
+    assert code == 0
+    for protocol in ("medication", "wandering"):
+        folder = tmp_path / protocol
+        assert json.loads((folder / "plan.json").read_text())["status"] == "solved"
+        assert (folder / "plan.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert (folder / "plan.svg").exists()
+    assert "1. The robot looks for the person" in out
+    assert "pre-recorded video" in out
