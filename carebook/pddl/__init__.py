@@ -23,11 +23,11 @@ from carebook.pddl.model import (
     When,
 )
 from carebook.pddl.parser import load_domain, load_problem, parse_domain, parse_problem
-from carebook.pddl.writer import write_domain, write_problem
+from carebook.pddl.writer import write_domain, write_formula, write_problem
 
 __all__ = [
     "Action", "And", "Atom", "Domain", "Forall", "Formula", "Not", "OneOf", "Or",
     "PddlError", "Pos", "PredicateDecl", "Problem", "TypedName", "Unknown", "When",
-    "load_domain", "load_problem", "parse_domain", "parse_problem", "write_domain",
+    "load_domain", "load_problem", "parse_domain", "parse_problem", "write_domain", "write_formula",
     "write_problem",
 ]
