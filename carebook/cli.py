@@ -49,6 +49,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except CarebookError as error:
         print(f"carebook: error: {error}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # output piped into `head` and the like
+        sys.stderr.close()
+        return 0
     except KeyboardInterrupt:
         print("carebook: interrupted", file=sys.stderr)
         return 130
