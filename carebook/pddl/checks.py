@@ -102,18 +102,20 @@ class _Env:
             raise _fail(f"undeclared type '{name}' ({what})", pos, self.fallback)
 
 
-def _declare(names: list[tuple[str, Pos | None]], kind: str, fallback: Pos | None) -> None:
+def _declare(
+    names: list[tuple[str, Pos | None]], kind: str, fallback: Pos | None, where: str = ""
+) -> None:
     seen: set[str] = set()
     for name, pos in names:
         if name in seen:
-            raise _fail(f"duplicate {kind} '{name}'", pos, fallback)
+            raise _fail(f"duplicate {kind} '{name}'{where}", pos, fallback)
         seen.add(name)
 
 
 def _scope(
     params: tuple[TypedName, ...], env: _Env, scope: dict[str, str], what: str
 ) -> dict[str, str]:
-    _declare([(p.name, p.pos) for p in params], f"variable in {what}", env.fallback)
+    _declare([(p.name, p.pos) for p in params], "variable", env.fallback, f" in {what}")
     inner = dict(scope)
     for p in params:
         env.type_known(p.type, env.spots.at(p), f"of variable '{p.name}' in {what}")

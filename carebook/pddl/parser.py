@@ -284,7 +284,7 @@ def _lark() -> Lark:
 _WORDS = {
     "LP": "'('", "RPAR": "')'", "NAME": "a name", "VARIABLE": "a variable such as ?x",
     "MINUS": "'-'", "COMMA": "','", "REQ_KEY": "a requirement such as :typing",
-    "$END": "the end of the file",
+    "$END": "the end of the file", "<END-OF-FILE>": "the end of the file",
 }
 
 
@@ -297,11 +297,23 @@ def _word(terminal: str) -> str:
 
 
 def _expected(terminals: set[str] | frozenset[str]) -> str:
-    order = list(_WORDS)
-    words = [_word(t) for t in sorted(terminals, key=lambda t: (t in order, t))]
+    order = {name: i for i, name in enumerate(_WORDS)}
+    words = list(dict.fromkeys(
+        _word(t) for t in sorted(terminals, key=lambda t: (order.get(t, -1), t))))
     if len(words) <= 1:
         return "".join(words) or "nothing more"
     return ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def _unclosed(stack: Any) -> Token | None:
+    """The innermost '(' on lark's value stack that no shifted ')' matches yet."""
+    opened: list[Token] = []
+    for item in stack or ():
+        if isinstance(item, Token) and item.type == "LP":
+            opened.append(item)
+        elif isinstance(item, Token) and item.type == "RPAR" and opened:
+            opened.pop()
+    return opened[-1] if opened else None
 
 
 def _describe(token: Token) -> str:
@@ -325,10 +337,8 @@ def _syntax_error(err: UnexpectedInput, text: str, file: str, start: str) -> Pdd
     if isinstance(err, UnexpectedToken):
         token, expected = err.token, _expected(err.expected)
         if token.type == "$END":
-            stack = getattr(err.state, "value_stack", ()) or ()
-            opened = [t for t in stack if isinstance(t, Token) and t.type == "LP"]
-            if opened:
-                lp = opened[-1]
+            lp = _unclosed(getattr(err.state, "value_stack", None))
+            if lp is not None:
                 return PddlError(
                     f"unexpected end of file: the '(' opened here is never closed "
                     f"(expected {expected})", file, lp.line, lp.column,
