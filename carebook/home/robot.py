@@ -1,0 +1,255 @@
+"""The care robot in the simulated home, after RAMCIP (seed 001 §2.2).
+
+``assets/robots/care_robot.urdf`` (primitives only, so it loads in pybullet and in
+pinocchio alike) has a differential mobile base, an elevation mechanism (prismatic),
+a turntable and a 6-DoF arm — an 8-DoF redundant chain from base to hand — a wrist
+force/torque sensor, a three-fingered hand with fingertip force-sensor frames, a
+pan/tilt head with an RGB-D camera, a 360° laser frame, a speaker and a screen.
+
+In the simulation the base is driven kinematically (unicycle model integrated each
+step; navigation skills command ``(v, ω)`` or set the pose); joints are held by
+position motors.  The laser is a batch of pybullet ray casts; the camera renders with
+pybullet's TinyRenderer, which works in DIRECT mode without a display.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pybullet as pb
+
+from carebook.resources import asset_path
+
+#: The 8-DoF chain from base to hand (seed 001 §2.2): elevation + turntable + 6-DoF arm.
+ARM_CHAIN = ("elevation_joint", "turntable_joint", *(f"arm_joint_{i}" for i in range(1, 7)))
+FINGERTIPS = ("finger_a_tip", "finger_b_tip", "finger_c_tip")
+
+
+@dataclass(frozen=True)
+class RobotOptions:
+    urdf: str = "care_robot.urdf"  # file under assets/robots
+    max_speed: float = 0.6  # [m/s] base linear speed limit
+    max_yaw_rate: float = 1.2  # [rad/s] base angular speed limit
+    laser_rays: int = 360  # rays over 360°
+    laser_min_range: float = 0.3  # [m] rays start outside the base footprint
+    laser_max_range: float = 8.0  # [m]
+    camera_width: int = 320  # [px]
+    camera_height: int = 240  # [px]
+    camera_fov: float = 58.0  # [deg] vertical field of view (RGB-D sensor)
+    camera_near: float = 0.1  # [m]
+    camera_far: float = 8.0  # [m]
+    footprint_radius: float = 0.3  # [m] for occupancy inflation by navigation
+
+
+@dataclass(frozen=True)
+class LaserScan:
+    """One 360° scan: ``ranges[i]`` [m] along ``angles[i]`` [rad, robot frame].
+
+    ``hits[i]`` is the pybullet body id hit, ``-1`` for no return (range = max range).
+    """
+
+    time: float
+    angles: np.ndarray
+    ranges: np.ndarray
+    hits: np.ndarray
+
+    def points(self, pose: tuple[float, float, float]) -> np.ndarray:
+        """Returns as world ``(x, y)`` points, given the base pose at scan time."""
+        x, y, yaw = pose
+        ok = self.hits >= 0
+        a = self.angles[ok] + yaw
+        return np.column_stack([x + self.ranges[ok] * np.cos(a), y + self.ranges[ok] * np.sin(a)])
+
+
+@dataclass(frozen=True)
+class CameraImage:
+    """An RGB-D frame: ``rgb`` (H, W, 3) uint8, ``depth`` (H, W) [m], ``segmentation``
+    (H, W) body ids (``-1`` background)."""
+
+    time: float
+    rgb: np.ndarray
+    depth: np.ndarray
+    segmentation: np.ndarray
+
+
+@dataclass
+class Robot:
+    """The care robot body in one home's pybullet client (built by :class:`Home`)."""
+
+    client: int
+    start: tuple[float, float, float]
+    options: RobotOptions = field(default_factory=RobotOptions)
+
+    def __post_init__(self) -> None:
+        c = self.client
+        path = asset_path("robots", self.options.urdf)
+        x, y, yaw = self.start
+        self.body = pb.loadURDF(str(path), [x, y, 0.0], pb.getQuaternionFromEuler([0, 0, yaw]),
+                                useFixedBase=True, physicsClientId=c,
+                                flags=pb.URDF_USE_INERTIA_FROM_FILE)
+        self.joints: dict[str, int] = {}
+        self.links: dict[str, int] = {"base_link": -1}
+        self.limits: dict[str, tuple[float, float]] = {}
+        self._efforts: dict[str, float] = {}
+        for j in range(pb.getNumJoints(self.body, physicsClientId=c)):
+            info = pb.getJointInfo(self.body, j, physicsClientId=c)
+            self.links[info[12].decode()] = j
+            if info[2] != pb.JOINT_FIXED:
+                name = info[1].decode()
+                self.joints[name] = j
+                self.limits[name] = (info[8], info[9])
+                self._efforts[name] = info[10]
+        self._targets = dict.fromkeys(self.joints, 0.0)
+        self._pose = np.array(self.start, dtype=float)
+        self.command = (0.0, 0.0)  # (v [m/s], omega [rad/s])
+        wrist = self.links["wrist_ft_sensor"]
+        pb.enableJointForceTorqueSensor(self.body, wrist, True, physicsClientId=c)
+        self._hold()
+        self.outputs: list[tuple[float, str, str]] = []  # (time, channel, content)
+
+    # -- base ---------------------------------------------------------------------------
+    def base_pose(self) -> tuple[float, float, float]:
+        """``(x [m], y [m], yaw [rad])`` of the base in the map frame."""
+        return (float(self._pose[0]), float(self._pose[1]), float(self._pose[2]))
+
+    def set_base_pose(self, x: float, y: float, yaw: float) -> None:
+        """Teleport the base (navigation skills check collisions themselves)."""
+        self._pose[:] = (x, y, math.atan2(math.sin(yaw), math.cos(yaw)))
+        pb.resetBasePositionAndOrientation(self.body, [x, y, 0.0],
+                                           pb.getQuaternionFromEuler([0, 0, yaw]),
+                                           physicsClientId=self.client)
+
+    def drive(self, v: float, omega: float) -> None:
+        """Command base velocities, clipped to the options' limits (kept until changed)."""
+        o = self.options
+        self.command = (float(np.clip(v, -o.max_speed, o.max_speed)),
+                        float(np.clip(omega, -o.max_yaw_rate, o.max_yaw_rate)))
+
+    def stop(self) -> None:
+        self.command = (0.0, 0.0)
+
+    @property
+    def moving(self) -> bool:
+        return self.command != (0.0, 0.0)
+
+    def update(self, dt: float) -> None:
+        """Integrate the differential-drive (unicycle) model over ``dt`` [s]."""
+        v, w = self.command
+        if v == 0.0 and w == 0.0:
+            return
+        x, y, yaw = self._pose
+        if abs(w) < 1e-9:
+            x, y = x + v * dt * math.cos(yaw), y + v * dt * math.sin(yaw)
+        else:
+            x += v / w * (math.sin(yaw + w * dt) - math.sin(yaw))
+            y -= v / w * (math.cos(yaw + w * dt) - math.cos(yaw))
+        self.set_base_pose(x, y, yaw + w * dt)
+
+    def in_collision(self, margin: float = 0.0, ignore: tuple[int, ...] = ()) -> list[int]:
+        """Body ids within ``margin`` [m] of the robot, except those in ``ignore``."""
+        c, hits = self.client, []
+        for i in range(pb.getNumBodies(physicsClientId=c)):
+            other = pb.getBodyUniqueId(i, physicsClientId=c)
+            if other == self.body or other in ignore:
+                continue
+            if pb.getClosestPoints(self.body, other, margin, physicsClientId=c):
+                hits.append(other)
+        return sorted(hits)
+
+    # -- joints ---------------------------------------------------------------------------
+    def joint_positions(self, names: tuple[str, ...] | None = None) -> dict[str, float]:
+        names = tuple(self.joints) if names is None else names
+        states = pb.getJointStates(self.body, [self.joints[n] for n in names],
+                                   physicsClientId=self.client)
+        return {n: s[0] for n, s in zip(names, states, strict=True)}
+
+    def set_joint_positions(self, positions: dict[str, float], teleport: bool = True) -> None:
+        """Set joint targets (clipped to limits); ``teleport`` also resets the state."""
+        for name, q in positions.items():
+            lo, hi = self.limits[name]
+            q = float(np.clip(q, lo, hi)) if lo < hi else float(q)
+            self._targets[name] = q
+            if teleport:
+                pb.resetJointState(self.body, self.joints[name], q, physicsClientId=self.client)
+        self._hold()
+
+    def _hold(self) -> None:
+        ids = [self.joints[n] for n in self._targets]
+        pb.setJointMotorControlArray(
+            self.body, ids, pb.POSITION_CONTROL, targetPositions=list(self._targets.values()),
+            forces=[max(self._efforts[n], 1.0) * 5 for n in self._targets],
+            physicsClientId=self.client)
+
+    def link_pose(self, link: str) -> tuple[np.ndarray, np.ndarray]:
+        """World position and quaternion ``(x, y, z, w)`` of a link frame."""
+        index = self.links[link]
+        if index == -1:
+            pos, quat = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
+        else:
+            state = pb.getLinkState(self.body, index, computeForwardKinematics=True,
+                                    physicsClientId=self.client)
+            pos, quat = state[4], state[5]
+        return np.array(pos), np.array(quat)
+
+    # -- sensing ------------------------------------------------------------------------
+    def laser_scan(self, time: float = 0.0) -> LaserScan:
+        """A 360° scan from the laser frame by batch ray casts."""
+        o = self.options
+        origin, _ = self.link_pose("laser_link")
+        yaw = self._pose[2]
+        angles = np.linspace(-math.pi, math.pi, o.laser_rays, endpoint=False)
+        d = np.column_stack([np.cos(angles + yaw), np.sin(angles + yaw), np.zeros_like(angles)])
+        starts = origin + o.laser_min_range * d
+        ends = origin + o.laser_max_range * d
+        results = pb.rayTestBatch(starts.tolist(), ends.tolist(), physicsClientId=self.client)
+        hits = np.array([r[0] for r in results], dtype=int)
+        fraction = np.array([r[2] for r in results])
+        ranges = o.laser_min_range + fraction * (o.laser_max_range - o.laser_min_range)
+        ranges[hits < 0] = o.laser_max_range
+        return LaserScan(time, angles, ranges, hits)
+
+    def camera_image(self, time: float = 0.0, width: int | None = None,
+                     height: int | None = None) -> CameraImage:
+        """Render the head's RGB-D camera (TinyRenderer, works in DIRECT mode)."""
+        o = self.options
+        w, h = width or o.camera_width, height or o.camera_height
+        pos, quat = self.link_pose("rgbd_camera_link")
+        rot = np.array(pb.getMatrixFromQuaternion(quat.tolist())).reshape(3, 3)
+        forward, up = rot[:, 0], rot[:, 2]
+        view = pb.computeViewMatrix(pos.tolist(), (pos + forward).tolist(), up.tolist())
+        proj = pb.computeProjectionMatrixFOV(o.camera_fov, w / h, o.camera_near, o.camera_far)
+        _, _, rgba, depth_buffer, seg = pb.getCameraImage(
+            w, h, view, proj, renderer=pb.ER_TINY_RENDERER, physicsClientId=self.client)
+        rgba = np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)
+        zb = np.asarray(depth_buffer, dtype=float).reshape(h, w)
+        near, far = o.camera_near, o.camera_far
+        depth = far * near / (far - (far - near) * zb)
+        seg = np.asarray(seg, dtype=int).reshape(h, w)
+        seg = np.where(seg < 0, -1, seg & 0xFFFFFF)  # body id (low 24 bits)
+        return CameraImage(time, rgba[:, :, :3].copy(), depth, seg)
+
+    def fingertip_forces(self) -> dict[str, float]:
+        """Total normal contact force on each fingertip [N] (the fingertip sensors)."""
+        out = {}
+        for tip in FINGERTIPS:
+            contacts = pb.getContactPoints(bodyA=self.body, linkIndexA=self.links[tip],
+                                           physicsClientId=self.client)
+            out[tip] = float(sum(c[9] for c in contacts))
+        return out
+
+    def wrist_wrench(self) -> np.ndarray:
+        """Reaction wrench ``(fx, fy, fz, mx, my, mz)`` at the wrist F/T sensor [N, N·m]."""
+        state = pb.getJointState(self.body, self.links["wrist_ft_sensor"],
+                                 physicsClientId=self.client)
+        return np.array(state[2])
+
+    # -- communication outputs ------------------------------------------------------------
+    def say(self, text: str, time: float) -> None:
+        """Speak through the speaker (logged; the person hears it via :meth:`Person.remind`)."""
+        self.outputs.append((time, "speaker", text))
+
+    def show(self, media: str, time: float) -> None:
+        """Show a message or video on the screen (logged)."""
+        self.outputs.append((time, "screen", media))

@@ -1,0 +1,358 @@
+"""The simulated home: a pybullet world built from a layout, with everything in it.
+
+:class:`Home` owns one pybullet client in DIRECT mode (no GUI, no global connection)
+and builds from a :class:`~carebook.home.layout.Layout`: floor, walls with door gaps,
+the front door's leaf, furniture as boxes, the small objects (pill box, cup), the
+charging station, the care robot (:mod:`carebook.home.robot`) and the person
+(:mod:`carebook.home.person`).  The smart-home sensors report to the hub
+(:mod:`carebook.home.sensors`), the semantic map (seed 001 §3.1) follows the objects,
+and the clock (:mod:`carebook.home.clock`) is the only time there is.
+
+A step (``options.dt``) moves the person and the robot, runs one physics step and
+polls the sensors.  :meth:`Home.advance` repeats steps, but jumps straight to the next
+thing that happens when nothing moves, so hours of a quiet evening cost little.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+
+from carebook.home.behaviour import BehaviourProfile, Intention, make_routine, profile, scenario
+from carebook.home.clock import Clock, Schedule, parse_time
+from carebook.home.grid import OccupancyGrid, occupancy_grid
+from carebook.home.layout import Layout, load_layout
+from carebook.home.paths import RouteGraph
+from carebook.home.person import Person
+from carebook.home.robot import Robot, RobotOptions
+from carebook.home.semantic_map import SemanticMap
+from carebook.home.sensors import ContactSensor, Hub, MotionSensor, SensorOptions
+
+DOOR_LEAF_HEIGHT = 2.0  # [m]
+DOOR_LEAF_THICKNESS = 0.04  # [m]
+
+
+@dataclass(frozen=True)
+class HomeOptions:
+    dt: float = 0.05  # [s] simulated time per step
+    physics: bool = True  # run a pybullet step each step (gravity, contacts, motors)
+    gravity: float = -9.81  # [m/s^2]
+    routine_hours: float = 24.0  # [h] how far ahead a profile's routine is drawn
+    sensors: SensorOptions = field(default_factory=SensorOptions)
+    robot: RobotOptions = field(default_factory=RobotOptions)
+
+
+class Home:
+    """One simulated home: world, robot, person, sensors, hub, semantic map and clock.
+
+    Parameters
+    ----------
+    layout
+        A layout name (``"default"``, ``"apartment"``), a path, or a parsed layout.
+    seed
+        Seeds every random draw (the person's routine and answers, sensor dropouts).
+    start
+        Start time, ``"HH:MM"`` or seconds since midnight of day 0.
+    behaviour
+        Behaviour profile (``"early"``, ``"middle"``, ``"late"``) used for the routine
+        and for answering reminders.
+    script
+        A scripted scenario name (:data:`carebook.home.behaviour.SCENARIOS`) or a list
+        of intentions; replaces the profile's drawn routine.
+    """
+
+    def __init__(self, layout: str | Path | Layout = "default", *, seed: int = 0,
+                 start: str | float = "19:00", behaviour: str | BehaviourProfile = "middle",
+                 script: str | list[Intention] | None = None,
+                 options: HomeOptions | None = None) -> None:
+        self.layout = layout if isinstance(layout, Layout) else load_layout(layout)
+        self.options = options or HomeOptions()
+        self.seed = seed
+        person_seed, hub_seed, routine_seed = np.random.SeedSequence(seed).spawn(3)
+        self.clock = Clock.at(start)
+        self.schedule = Schedule(tuple(self.layout.medication_times), self.layout.night)
+        self.client = pb.connect(pb.DIRECT)
+        self.bodies: dict[str, int] = {}
+        self._listeners: list[Callable[[Home], None]] = []
+        self._open: dict[str, bool] = {d: False for d, door in self.layout.doors.items()
+                                       if door.leaf}
+        self.front_door = next((d for d, door in self.layout.doors.items() if door.exterior),
+                               next(iter(self._open), ""))
+        self._held: set[str] = set()
+        self.last_grasped_from: dict[str, np.ndarray] = {}
+        c = self.client
+        pb.setGravity(0, 0, self.options.gravity, physicsClientId=c)
+        pb.setTimeStep(self.options.dt, physicsClientId=c)
+        self._build_static()
+        self.robot = Robot(c, self.layout.robot_start, self.options.robot)
+        self.bodies["robot"] = self.robot.body
+        self.routes = RouteGraph(self.layout)
+        behaviour_profile = profile(behaviour)
+        if script is None:
+            t0 = self.clock.now
+            intentions = make_routine(behaviour_profile, self.schedule, t0,
+                                      t0 + self.options.routine_hours * 3600,
+                                      np.random.default_rng(routine_seed))
+        else:
+            intentions = scenario(script) if isinstance(script, str) else list(script)
+        self.person = Person(self, behaviour_profile, np.random.default_rng(person_seed),
+                             intentions)
+        self.bodies["person"] = self.person.body
+        self.bodies["person_hand"] = self.person.hand_body
+        self.hub = Hub(seed=int(hub_seed.generate_state(1)[0]))
+        self.sensors: dict[str, MotionSensor | ContactSensor] = {}
+        for spec in self.layout.sensors:
+            sensor = (MotionSensor(spec, self.layout, self.options.sensors)
+                      if spec.kind == "motion" else ContactSensor(spec))
+            self.sensors[spec.id] = sensor
+            self.hub.register(spec.id, spec.kind, sensor.value)
+        self.semantic_map = SemanticMap.from_layout(self.layout)
+        self._poll()
+
+    # -- building ------------------------------------------------------------------------
+    def _box(self, name: str, center: tuple[float, float, float],
+             half: tuple[float, float, float], color: tuple[float, ...], mass: float = 0.0,
+             yaw: float = 0.0, collide: bool = True) -> int:
+        c = self.client
+        col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=c) \
+            if collide else -1
+        vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half,
+                                   rgbaColor=[*color[:3], color[3] if len(color) > 3 else 1.0],
+                                   physicsClientId=c)
+        body = pb.createMultiBody(mass, col, vis, center,
+                                  pb.getQuaternionFromEuler([0, 0, yaw]), physicsClientId=c)
+        self.bodies[name] = body
+        return body
+
+    def _build_static(self) -> None:
+        layout = self.layout
+        x0, y0, x1, y1 = layout.bounds(margin=2.0)
+        self._box("floor", ((x0 + x1) / 2, (y0 + y1) / 2, -0.05), ((x1 - x0) / 2, (y1 - y0) / 2,
+                  0.05), (0.55, 0.6, 0.5))
+        tints = [(0.93, 0.9, 0.85), (0.85, 0.9, 0.93), (0.9, 0.93, 0.85), (0.93, 0.87, 0.9)]
+        for i, room in enumerate(layout.rooms.values()):
+            rx0, ry0, rx1, ry1 = room.rect
+            self._box(f"floor-{room.name}", ((rx0 + rx1) / 2, (ry0 + ry1) / 2, 0.0005),
+                      ((rx1 - rx0) / 2, (ry1 - ry0) / 2, 0.0005), tints[i % len(tints)],
+                      collide=False)
+        for i, wall in enumerate(layout.wall_segments()):
+            hx, hy, hz = wall.half_extents
+            self._box(f"wall-{i}", (*wall.center, hz), (hx, hy, hz), (0.92, 0.92, 0.9))
+        for f in layout.furniture.values():
+            half = (f.size[0] / 2, f.size[1] / 2, f.size[2] / 2)
+            self._box(f.name, (*f.center, half[2]), half, f.color, yaw=f.yaw)
+        for door in layout.doors.values():
+            if door.leaf:
+                self._box(f"door-{door.name}", *self._leaf_pose(door.name, False)[:2],
+                          (0.55, 0.35, 0.2))
+        sx, sy, syaw = layout.charging_station
+        back = (sx - 0.45 * math.cos(syaw), sy - 0.45 * math.sin(syaw))
+        self._box("charging_station", (*back, 0.15), (0.08, 0.25, 0.15), (0.2, 0.7, 0.3),
+                  yaw=syaw)
+        c = self.client
+        for obj in layout.objects.values():
+            f = layout.furniture[obj.on]
+            pos = (f.center[0] + obj.offset[0], f.center[1] + obj.offset[1],
+                   f.height + obj.size[2] / 2 + 1e-3)
+            if obj.shape == "box":
+                self._box(obj.name, pos, tuple(s / 2 for s in obj.size), obj.color, obj.mass)
+            else:
+                r, h = obj.size[0] / 2, obj.size[2]
+                col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=r, height=h,
+                                              physicsClientId=c)
+                vis = pb.createVisualShape(pb.GEOM_CYLINDER, radius=r, length=h,
+                                           rgbaColor=[*obj.color, 1], physicsClientId=c)
+                self.bodies[obj.name] = pb.createMultiBody(obj.mass, col, vis, pos,
+                                                           physicsClientId=c)
+
+    def _leaf_pose(self, door: str, is_open: bool) -> tuple[tuple, tuple, float]:
+        """(center, half extents, yaw) of a door leaf, closed in the gap or swung inwards."""
+        d = self.layout.doors[door]
+        w, t, h = d.width, DOOR_LEAF_THICKNESS, DOOR_LEAF_HEIGHT
+        inside = d.between[0] if d.between[1] == "outside" else d.between[1]
+        room = self.layout.rooms.get(inside)
+        nx, ny = d.normal
+        sign = 1.0
+        if room is not None:
+            cx, cy = room.center
+            sign = 1.0 if (cx - d.at[0]) * nx + (cy - d.at[1]) * ny > 0 else -1.0
+        if d.axis == "x":
+            if not is_open:
+                return ((d.at[0], d.at[1], h / 2), (w / 2, t / 2, h / 2), 0.0)
+            hinge = (d.at[0] - w / 2, d.at[1])
+            return ((hinge[0] + t / 2, hinge[1] + sign * w / 2, h / 2), (t / 2, w / 2, h / 2), 0.0)
+        if not is_open:
+            return ((d.at[0], d.at[1], h / 2), (t / 2, w / 2, h / 2), 0.0)
+        hinge = (d.at[0], d.at[1] - w / 2)
+        return ((hinge[0] + sign * w / 2, hinge[1] + t / 2, h / 2), (w / 2, t / 2, h / 2), 0.0)
+
+    # -- doors ----------------------------------------------------------------------------
+    def door_open(self, door: str) -> bool:
+        """True if a door is open (doorways without a leaf are always open)."""
+        return self._open.get(door, True)
+
+    def set_door(self, door: str, is_open: bool) -> None:
+        """Open or close a door leaf (the contact sensor sees it at the next poll)."""
+        if door not in self._open:
+            raise KeyError(f"{door!r} has no door leaf; doors with leaves: {sorted(self._open)}")
+        self._open[door] = is_open
+        center, half, _ = self._leaf_pose(door, is_open)
+        body = self.bodies[f"door-{door}"]
+        # The leaf's box keeps its shape; an open leaf is the closed box turned 90 degrees.
+        yaw = 0.0 if half == self._leaf_pose(door, False)[1] else math.pi / 2
+        pb.resetBasePositionAndOrientation(body, center, pb.getQuaternionFromEuler([0, 0, yaw]),
+                                           physicsClientId=self.client)
+
+    def door_between(self, p: tuple, q: tuple) -> str | None:
+        """The leaf door crossed by the route edge p→q, if any."""
+        g = self.routes.graph
+        if g.has_edge(p, q):
+            door = g.edges[p, q].get("door")
+            return door if door in self._open else None
+        return None
+
+    # -- small objects -----------------------------------------------------------------------
+    def object_position(self, name: str) -> np.ndarray:
+        pos, _ = pb.getBasePositionAndOrientation(self.bodies[name], physicsClientId=self.client)
+        return np.array(pos)
+
+    def grasp_object(self, name: str) -> None:
+        """Someone holds the object: it follows :meth:`carry_object`, collisions off."""
+        self.last_grasped_from[name] = self.object_position(name)
+        self._held.add(name)
+        pb.setCollisionFilterGroupMask(self.bodies[name], -1, 0, 0, physicsClientId=self.client)
+
+    def carry_object(self, name: str, position: np.ndarray) -> None:
+        c, body = self.client, self.bodies[name]
+        pb.resetBasePositionAndOrientation(body, list(position), [0, 0, 0, 1], physicsClientId=c)
+        pb.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=c)
+
+    def place_object(self, name: str, at: tuple[float, float] | None = None,
+                     on: str | None = None) -> str | None:
+        """Put an object down at ``at`` (x, y) or on furniture ``on``; returns the parent.
+
+        The object rests on the furniture under it (or the floor), and the semantic map's
+        parent of the object is updated (seed 001 §3.1).
+        """
+        layout = self.layout
+        if on is not None:
+            at = layout.furniture[on].center if at is None else at
+        if at is None:
+            raise ValueError("give a position `at` or a furniture name `on`")
+        parent = on or self.semantic_map.supporting_object(at[0], at[1])
+        spec = layout.objects[name]
+        z = (layout.furniture[parent].height if parent else 0.0) + spec.size[2] / 2 + 1e-3
+        c, body = self.client, self.bodies[name]
+        pb.resetBasePositionAndOrientation(body, [at[0], at[1], z], [0, 0, 0, 1],
+                                           physicsClientId=c)
+        pb.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=c)
+        pb.setCollisionFilterGroupMask(body, -1, 1, 0xFFFF, physicsClientId=c)
+        self._held.discard(name)
+        self.semantic_map.move_small_object(name, (at[0], at[1], z), parent)
+        return parent
+
+    def sync_semantic_map(self) -> None:
+        """Re-read every small object's pose and update its parent in the semantic map."""
+        for name in self.layout.objects:
+            if name not in self._held:
+                pos = self.object_position(name)
+                parent = self.semantic_map.supporting_object(pos[0], pos[1], pos[2])
+                self.semantic_map.move_small_object(name, tuple(pos), parent)
+
+    # -- time -----------------------------------------------------------------------------
+    def on_step(self, callback: Callable[[Home], None]) -> Callable[[], None]:
+        """Call ``callback(home)`` after every step; returns an unsubscribe function."""
+        self._listeners.append(callback)
+        return lambda: self._listeners.remove(callback)
+
+    def step(self, dt: float | None = None) -> None:
+        """One simulation step of ``dt`` [s] (default ``options.dt``)."""
+        dt = self.options.dt if dt is None else dt
+        self.clock.advance(dt)
+        self.person.update(dt)
+        self.robot.update(dt)
+        if self.options.physics:
+            if dt != self.options.dt:
+                pb.setTimeStep(dt, physicsClientId=self.client)
+            pb.stepSimulation(physicsClientId=self.client)
+            if dt != self.options.dt:
+                pb.setTimeStep(self.options.dt, physicsClientId=self.client)
+        self._poll()
+        for callback in list(self._listeners):
+            callback(self)
+
+    def advance(self, seconds: float) -> None:
+        """Run the home for ``seconds`` of simulated time.
+
+        While the person and robot are still, the clock jumps to the next thing that
+        will happen (an intention, a sensor timeout, a delayed delivery).
+        """
+        end = self.clock.now + float(seconds)
+        while self.clock.now < end - 1e-9:
+            if self.person.busy or self.robot.moving or self._held or self._listeners:
+                self.step(min(self.options.dt, end - self.clock.now))
+                continue
+            wake = min(self.person.next_wake(), self.hub.next_delivery(), end,
+                       *(s.next_change() for s in self.sensors.values()
+                         if isinstance(s, MotionSensor)))
+            if wake > self.clock.now + self.options.dt:
+                self.clock.advance(wake - self.clock.now)
+                self.person.update(0.0)
+                self._poll()
+            else:
+                self.step(min(self.options.dt, end - self.clock.now))
+
+    def advance_to(self, time: str | float) -> None:
+        """Run until the clock shows ``time`` (``"HH:MM"`` today, or absolute seconds)."""
+        t = parse_time(time) if isinstance(time, str) else float(time)
+        if isinstance(time, str):
+            t += self.clock.day * 86_400.0
+        self.advance(max(0.0, t - self.clock.now))
+
+    def _poll(self) -> None:
+        now = self.clock.now
+        movers = [tuple(self.person.position)] if self.person.moving else []
+        if self.options.sensors.motion_detects_robot and self.robot.moving:
+            movers.append(self.robot.base_pose()[:2])
+        for sensor in self.sensors.values():
+            if isinstance(sensor, MotionSensor):
+                changes = sensor.poll(now, movers)
+            else:
+                changes = sensor.poll(now, self.door_open(sensor.door))
+            for t, value in changes:
+                self.hub.report(t, sensor.id, value)
+        self.hub.deliver(now)
+
+    # -- geometry for navigation -------------------------------------------------------------
+    def occupancy_grid(self, resolution: float = 0.05, doors_closed: bool | None = None,
+                       margin: float = 0.5) -> OccupancyGrid:
+        """Top-down occupancy of walls, furniture and (closed) door leaves.
+
+        ``doors_closed=None`` uses the doors' current state.  Unpacks as
+        ``grid, origin, resolution``.
+        """
+        closed = [d for d in self._open if (not self._open[d] if doors_closed is None
+                                             else doors_closed)]
+        return occupancy_grid(self.layout, resolution, closed_doors=closed, margin=margin)
+
+    # -- lifetime -------------------------------------------------------------------------------
+    def close(self) -> None:
+        """Disconnect this home's pybullet client."""
+        if self.client is not None and self.client >= 0:
+            pb.disconnect(physicsClientId=self.client)
+            self.client = -1
+
+    def __enter__(self) -> Home:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def __repr__(self) -> str:
+        return (f"Home({self.layout.name!r}, t={self.clock}, person in {self.person.room}, "
+                f"robot at {tuple(round(v, 2) for v in self.robot.base_pose())})")

@@ -1,0 +1,104 @@
+"""Layouts: both shipped homes build; a malformed layout names the file and the field."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+import carebook
+from carebook.home import Home, LayoutError, available_layouts, load_layout
+from carebook.home.layout import OUTSIDE
+
+
+def test_both_layouts_ship_and_differ() -> None:
+    assert {"default", "apartment"} <= set(available_layouts())
+    default, apartment = load_layout("default"), load_layout("apartment")
+    assert set(default.rooms) == {"hall", "kitchen", "living_room", "bedroom"}
+    assert set(default.rooms) != set(apartment.rooms)
+    for layout in (default, apartment):
+        assert layout.furniture[layout.objects["pill_box"].on].height >= 1.7  # high shelf
+        assert layout.room_at(*layout.spots["medication_spot"]) != OUTSIDE
+
+
+@pytest.mark.parametrize("name", ["default", "apartment"])
+def test_layout_builds_a_world_with_every_thing_in_it(name: str) -> None:
+    with Home(name, seed=0) as home:
+        layout = home.layout
+        for thing in [*layout.furniture, *layout.objects, "robot", "person", "charging_station"]:
+            assert thing in home.bodies
+        assert sum(n.startswith("wall-") for n in home.bodies) == len(layout.wall_segments())
+        assert f"door-{home.front_door}" in home.bodies
+
+
+def test_walls_leave_a_gap_at_every_door() -> None:
+    layout = load_layout("default")
+    grid = Home(layout).occupancy_grid(0.05, doors_closed=False)
+    for door in layout.doors.values():
+        assert not grid.occupied(*door.at), door.name
+    closed = load_layout("default")
+    with Home(closed) as home:
+        assert home.occupancy_grid(0.05).occupied(*closed.doors["front"].at)  # leaf shut
+        home.set_door("front", True)
+        assert not home.occupancy_grid(0.05).occupied(*closed.doors["front"].at)
+
+
+def test_occupancy_grid_marks_walls_and_furniture() -> None:
+    with Home("default") as home:
+        grid, origin, resolution = home.occupancy_grid(resolution=0.1)
+        assert grid.dtype == bool and resolution == 0.1
+        occ = home.occupancy_grid(resolution=0.1)
+        assert occ.occupied(0.0, 1.0)  # west wall
+        assert occ.occupied(*home.layout.furniture["kitchen_table"].center)
+        assert not occ.occupied(*home.layout.spots["sofa_seat"])
+        iy, ix = occ.world_to_cell(1.0, 1.0)
+        assert occ.cell_to_world(iy, ix) == pytest.approx((1.05, 1.05))
+        assert origin[0] < 0 and origin[1] < 0
+
+
+def _write(tmp_path: Path, mutate) -> Path:
+    data = yaml.safe_load(carebook.asset_path("homes", "default.yaml").read_text())
+    mutate(data)
+    path = tmp_path / "broken.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+@pytest.mark.parametrize(("mutate", "field"), [
+    (lambda d: d["rooms"]["hall"].pop("rect"), "rooms.hall.rect"),
+    (lambda d: d["rooms"]["hall"].update(rect=[3, 0, 0, 4]), "rooms.hall.rect"),
+    (lambda d: d["doors"]["front"].update(at=[1.0, 1.0]), "doors.front.at"),
+    (lambda d: d["doors"]["front"].update(between=["hall", "attic"]), "doors.front.between"),
+    (lambda d: d["furniture"]["sofa"].update(room="garage"), "furniture.sofa.room"),
+    (lambda d: d["furniture"]["sofa"].update(size=[1, 1]), "furniture.sofa.size"),
+    (lambda d: d["objects"]["cup"].update(rests_on="fridge"), "objects.cup.rests_on"),
+    (lambda d: d["sensors"][5].update(door="hall_kitchen"), "sensors[5].door"),
+    (lambda d: d["sensors"][0].update(kind="smoke"), "sensors[0].kind"),
+    (lambda d: d["schedule"].update(medication=["8 pm"]), "schedule.medication"),
+    (lambda d: d["person"].update(start="garden"), "person.start"),
+])
+def test_malformed_layout_names_file_and_field(tmp_path: Path, mutate, field: str) -> None:
+    path = _write(tmp_path, mutate)
+    with pytest.raises(LayoutError) as error:
+        load_layout(path)
+    assert error.value.field == field
+    assert str(path) in str(error.value) and field in str(error.value)
+    assert isinstance(error.value, carebook.errors.CarebookError)
+
+
+def test_missing_and_non_yaml_files(tmp_path: Path) -> None:
+    with pytest.raises(LayoutError, match="no such layout"):
+        load_layout(tmp_path / "nowhere.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("rooms: [unclosed\n")
+    with pytest.raises(LayoutError, match="not valid YAML"):
+        load_layout(bad)
+
+
+def test_each_home_owns_its_client_and_closes_it() -> None:
+    a, b = Home("default"), Home("apartment")
+    assert a.client != b.client
+    a.close()
+    assert b.robot.base_pose() == pytest.approx(b.layout.robot_start)
+    b.close()
