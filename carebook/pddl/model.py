@@ -25,9 +25,6 @@ class Pos:
     column: int
 
 
-def _pos() -> Pos | None:
-    return field(default=None, compare=False, hash=False, repr=False)  # type: ignore[return-value]
-
 
 @dataclass(frozen=True)
 class TypedName:
@@ -35,7 +32,7 @@ class TypedName:
 
     name: str
     type: str = "object"
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -44,7 +41,7 @@ class Atom:
 
     predicate: str
     args: tuple[str, ...] = ()
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
     def __str__(self) -> str:
         return "(" + " ".join((self.predicate, *self.args)) + ")"
@@ -55,7 +52,7 @@ class Not:
     """``(not f)``: in effects a delete; in conditions a negative literal."""
 
     arg: Formula
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -63,7 +60,7 @@ class And:
     """``(and f ...)``."""
 
     parts: tuple[Formula, ...]
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -71,7 +68,7 @@ class Or:
     """``(or f ...)``: a disjunction; in ``:init`` a clause on the initial worlds."""
 
     parts: tuple[Formula, ...]
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -79,7 +76,7 @@ class OneOf:
     """``(oneof f ...)`` in ``:init``: exactly one of the parts holds initially."""
 
     parts: tuple[Formula, ...]
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -87,7 +84,7 @@ class Unknown:
     """``(unknown f)`` in ``:init``: f may be true or false initially."""
 
     atom: Atom
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -96,7 +93,7 @@ class Forall:
 
     params: tuple[TypedName, ...]
     body: Formula
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -105,7 +102,7 @@ class When:
 
     condition: Formula
     effect: Formula
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
 
 Formula = Union[Atom, Not, And, Or, OneOf, Unknown, Forall, When]  # noqa: UP007
@@ -117,7 +114,7 @@ class PredicateDecl:
 
     name: str
     params: tuple[TypedName, ...] = ()
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
     @property
     def arity(self) -> int:
@@ -133,7 +130,7 @@ class Action:
     precondition: Formula | None = None
     effect: Formula | None = None
     observe: Atom | None = None
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
     @property
     def is_sensing(self) -> bool:
@@ -150,7 +147,7 @@ class Domain:
     constants: tuple[TypedName, ...] = ()
     predicates: tuple[PredicateDecl, ...] = ()
     actions: tuple[Action, ...] = ()
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
 
     def type_parent(self) -> dict[str, str]:
         """Return ``{type: parent}`` including the root ``object``."""
@@ -175,4 +172,4 @@ class Problem:
     init: tuple[Formula, ...] = ()
     goal: Formula | None = None
     requirements: tuple[str, ...] = ()
-    pos: Pos | None = _pos()
+    pos: Pos | None = field(default=None, compare=False, repr=False)
