@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import os
 import threading
+from collections.abc import Callable
 from functools import cache
 from importlib import resources
 from typing import Any, NamedTuple
@@ -75,6 +76,10 @@ def _low(token: Token) -> str:
     return str(token).lower()
 
 
+def _err(message: str, pos: Pos) -> PddlError:
+    return PddlError(message, pos.file, pos.line, pos.column)
+
+
 def _group(items: list[Any]) -> tuple[TypedName, ...]:
     """Group a flat typed list ``a b - t c`` into typed names (untyped: ``object``)."""
     spots: Spots = _current.spots
@@ -85,10 +90,7 @@ def _group(items: list[Any]) -> tuple[TypedName, ...]:
             pending.append(item)
             continue
         if not pending:
-            raise PddlError(
-                f"'- {item.type}' must follow the names it gives a type to",
-                item.pos.file, item.pos.line, item.pos.column,
-            )
+            raise _err(f"'- {item.type}' must follow the names it gives a type to", item.pos)
         for token in pending:
             typed = TypedName(_low(token), item.type, _at(token))
             spots.put(typed, item.pos)
@@ -103,16 +105,36 @@ def _once(parts: list[_Section], where: str) -> dict[str, _Section]:
     seen: dict[str, _Section] = {}
     for part in parts:
         if part.kind in seen:
-            pos = _at(part.keyword)
-            raise PddlError(
-                f"{where} has two :{part.kind} parts", pos.file, pos.line, pos.column
-            )
+            raise _err(f"{where} has two :{part.kind} parts", _at(part.keyword))
         seen[part.kind] = part
     return seen
 
 
 def _value(seen: dict[str, _Section], kind: str, default: Any) -> Any:
     return seen[kind].value if kind in seen else default
+
+
+def _parts_of(kind: type) -> Callable[[Any, list[Any]], Any]:
+    """Callback for ``(and f ...)``-like rules: ``LP KEYWORD part*``."""
+    def build(self: Any, c: list[Any]) -> Any:
+        return kind(tuple(c[2:]), _at(c[0]))
+    return build
+
+
+def _section(
+    kind: str, value: Callable[[list[Any]], Any] = lambda c: c[2]
+) -> Callable[[Any, list[Any]], _Section]:
+    """Callback for a ``(:keyword ...)`` section: ``LP KEYWORD content``."""
+    def build(self: Any, c: list[Any]) -> _Section:
+        return _Section(kind, c[1], value(c))
+    return build
+
+
+def _action_part(kind: str) -> Callable[[Any, list[Any]], _Section]:
+    """Callback for ``:keyword value`` in an action; ``()`` as the value means none."""
+    def build(self: Any, c: list[Any]) -> _Section:
+        return _Section(kind, c[0], None if c[-1] is _EMPTY else c[-1])
+    return build
 
 
 class _Build(Transformer):
@@ -128,11 +150,8 @@ class _Build(Transformer):
         return _Mark(_low(c[0]), _at(c[0]))
 
     def either(self, c: list[Any]) -> None:
-        pos = _at(c[1])
-        raise PddlError(
-            "'either' types are not supported: declare a common parent type instead",
-            pos.file, pos.line, pos.column,
-        )
+        raise _err("'either' types are not supported: declare a common parent type instead",
+                   _at(c[1]))
 
     # -- formulas ----------------------------------------------------------------------
     def atom(self, c: list[Token]) -> Atom:
@@ -140,14 +159,7 @@ class _Build(Transformer):
         _current.spots.put(node, *(_at(t) for t in c[1:]))
         return node
 
-    def and_f(self, c: list[Any]) -> And:
-        return And(tuple(c[2:]), _at(c[0]))
-
-    def or_f(self, c: list[Any]) -> Or:
-        return Or(tuple(c[2:]), _at(c[0]))
-
-    def oneof_f(self, c: list[Any]) -> OneOf:
-        return OneOf(tuple(c[2:]), _at(c[0]))
+    and_f, or_f, oneof_f = _parts_of(And), _parts_of(Or), _parts_of(OneOf)
 
     def not_f(self, c: list[Any]) -> Not:
         return Not(c[2], _at(c[0]))
@@ -165,54 +177,27 @@ class _Build(Transformer):
         return _EMPTY
 
     # -- domain ------------------------------------------------------------------------
-    def requirements(self, c: list[Token]) -> _Section:
-        return _Section("requirements", c[1], tuple(_low(t) for t in c[2:]))
-
-    def types(self, c: list[Any]) -> _Section:
-        return _Section("types", c[1], c[2])
-
-    def constants(self, c: list[Any]) -> _Section:
-        return _Section("constants", c[1], c[2])
-
-    def predicates(self, c: list[Any]) -> _Section:
-        return _Section("predicates", c[1], tuple(c[2:]))
+    requirements = _section("requirements", lambda c: tuple(_low(t) for t in c[2:]))
+    types, constants = _section("types"), _section("constants")
+    predicates = _section("predicates", lambda c: tuple(c[2:]))
 
     def predicate_decl(self, c: list[Any]) -> PredicateDecl:
         node = PredicateDecl(_low(c[1]), c[2], _at(c[0]))
         _current.spots.put(node, _at(c[1]))
         return node
 
-    def parameters(self, c: list[Any]) -> _Section:
-        return _Section("parameters", c[0], c[2])
-
-    def precondition(self, c: list[Any]) -> _Section:
-        return _Section("precondition", c[0], None if c[1] is _EMPTY else c[1])
-
-    def effect(self, c: list[Any]) -> _Section:
-        return _Section("effect", c[0], None if c[1] is _EMPTY else c[1])
-
-    def observe(self, c: list[Any]) -> _Section:
-        return _Section("observe", c[0], None if c[1] is _EMPTY else c[1])
+    parameters, precondition = _action_part("parameters"), _action_part("precondition")
+    effect, observe = _action_part("effect"), _action_part("observe")
 
     def action(self, c: list[Any]) -> Action:
         name = _low(c[2])
         seen = _once(c[3:], f"action '{name}'")
         observe = _value(seen, "observe", None)
         if observe is not None and not isinstance(observe, Atom):
-            pos = observe.pos
-            raise PddlError(
-                f":observe of action '{name}' must be a single positive atom such as "
-                f"(is_on ?s), got {write_formula(observe)}",
-                pos.file, pos.line, pos.column,
-            )
-        node = Action(
-            name,
-            _value(seen, "parameters", ()),
-            _value(seen, "precondition", None),
-            _value(seen, "effect", None),
-            observe,
-            _at(c[0]),
-        )
+            raise _err(f":observe of action '{name}' must be a single positive atom such as "
+                       f"(is_on ?s), got {write_formula(observe)}", observe.pos)
+        node = Action(name, _value(seen, "parameters", ()), _value(seen, "precondition", None),
+                      _value(seen, "effect", None), observe, _at(c[0]))
         _current.spots.put(node, _at(c[2]))
         return node
 
@@ -222,50 +207,27 @@ class _Build(Transformer):
         seen = _once([part for part in c[3:] if isinstance(part, _Section)], f"domain '{name}'")
         typed = _value(seen, "types", ())
         _current.spots.type_decls = tuple((t.pos, _current.spots.at(t)) for t in typed)
-        node = Domain(
-            name,
-            _value(seen, "requirements", ()),
-            tuple((t.name, t.type) for t in typed),
-            _value(seen, "constants", ()),
-            _value(seen, "predicates", ()),
-            actions,
-            _at(c[0]),
-        )
+        pairs = tuple((t.name, t.type) for t in typed)
+        node = Domain(name, _value(seen, "requirements", ()), pairs, _value(seen, "constants", ()),
+                      _value(seen, "predicates", ()), actions, _at(c[0]))
         _current.spots.put(node, _at(c[2]))
         return node
 
     # -- problem -----------------------------------------------------------------------
-    def problem_domain(self, c: list[Token]) -> _Section:
-        return _Section("domain", c[1], c[2])
-
-    def objects(self, c: list[Any]) -> _Section:
-        return _Section("objects", c[1], c[2])
-
-    def init(self, c: list[Any]) -> _Section:
-        return _Section("init", c[1], tuple(c[2:]))
-
-    def goal(self, c: list[Any]) -> _Section:
-        return _Section("goal", c[1], None if c[2] is _EMPTY else c[2])
+    problem_domain, objects = _section("domain"), _section("objects")
+    init = _section("init", lambda c: tuple(c[2:]))
+    goal = _section("goal", lambda c: None if c[2] is _EMPTY else c[2])
 
     def problem(self, c: list[Any]) -> Problem:
         name = _low(c[2])
         seen = _once(c[3:], f"problem '{name}'")
         if "domain" not in seen:
-            pos = _at(c[0])
-            raise PddlError(
-                f"problem '{name}' does not say its domain: expected (:domain NAME)",
-                pos.file, pos.line, pos.column,
-            )
+            raise _err(f"problem '{name}' does not say its domain: expected (:domain NAME)",
+                       _at(c[0]))
         domain_token = seen["domain"].value
-        node = Problem(
-            name,
-            _low(domain_token),
-            _value(seen, "objects", ()),
-            _value(seen, "init", ()),
-            _value(seen, "goal", None),
-            _value(seen, "requirements", ()),
-            _at(c[0]),
-        )
+        node = Problem(name, _low(domain_token), _value(seen, "objects", ()),
+                       _value(seen, "init", ()), _value(seen, "goal", None),
+                       _value(seen, "requirements", ()), _at(c[0]))
         _current.spots.put(node, _at(c[2]), _at(domain_token))
         return node
 
