@@ -1,0 +1,21 @@
+"""carebook.skills.navigation — RAMCIP's navigation skills (seed 001 §4.1).
+
+* :mod:`~.costmap` — the weighted global cost map: occupancy, inflation by the robot's
+  footprint, updates from the laser;
+* :mod:`~.grid_graph` — the 8-connected grid the planners search (flat cell ids);
+* :mod:`~.dstar_lite` — D* Lite (Koenig & Likhachev 2002), the global planner, with
+  incremental repair as the robot moves and sees new obstacles;
+* :mod:`~.astar` — A* on the same grid, the from-scratch baseline;
+* :mod:`~.parking` — parking-pose selection by task (§4.1.1);
+* :mod:`~.dwa` — the dynamic window approach, the local planner (§4.1.2, Algorithm 1);
+* :mod:`~.synthetic_home` — a seeded floor plan for tests and benchmarks.
+
+The algorithms work on numpy arrays and import neither pybullet nor matplotlib.
+"""
+
+from carebook.skills.navigation.astar import astar
+from carebook.skills.navigation.costmap import Costmap, CostmapOptions
+from carebook.skills.navigation.dstar_lite import DStarLite
+from carebook.skills.navigation.grid_graph import GridGraph, GridPath
+
+__all__ = ["Costmap", "CostmapOptions", "DStarLite", "GridGraph", "GridPath", "astar"]

@@ -1,0 +1,129 @@
+"""D* Lite against A* on the same grid (seed 001 §4.1.1; Koenig & Likhachev 2002)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from carebook.skills.navigation.astar import astar
+from carebook.skills.navigation.costmap import Costmap, CostmapOptions
+from carebook.skills.navigation.dstar_lite import DStarLite
+from carebook.skills.navigation.grid_graph import INF, GridGraph
+from carebook.skills.navigation.synthetic_home import synthetic_home
+
+
+def random_grid(seed: int, size: int, density: float) -> np.ndarray:
+    """Random traversal costs in [1, 3) with a fraction of obstacles."""
+    rng = np.random.default_rng(seed)
+    cost = rng.uniform(1.0, 3.0, (size, size))
+    cost[rng.random((size, size)) < density] = INF
+    return cost
+
+
+def free_cells(graph: GridGraph, rng: np.random.Generator, count: int) -> list[int]:
+    free = [c for c in range(graph.size) if graph.is_free(c)]
+    return [int(c) for c in rng.choice(free, count)]
+
+
+def assert_valid_path(graph: GridGraph, cells: list[int], start: int, goal: int) -> None:
+    assert cells[0] == start
+    assert cells[-1] == goal
+    assert all(graph.is_free(c) for c in cells)
+    assert np.isfinite(graph.path_cost(cells))
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10_000), size=st.integers(2, 24), density=st.floats(0.0, 0.4))
+def test_dstar_lite_cost_equals_astar_on_random_grids(seed: int, size: int, density: float):
+    graph = GridGraph(random_grid(seed, size, density))
+    rng = np.random.default_rng(seed + 1)
+    if not any(graph.is_free(c) for c in range(graph.size)):
+        return
+    start, goal = free_cells(graph, rng, 2)
+    reference = astar(graph, start, goal)
+    path = DStarLite(graph, start, goal).plan()
+    if reference is None:
+        assert path is None
+        return
+    assert path is not None
+    assert path.cost == reference.cost
+    assert_valid_path(graph, path.cells, start, goal)
+    assert graph.path_cost(path.cells) == path.cost
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10_000), rounds=st.integers(1, 5))
+def test_repair_after_random_changes_equals_a_fresh_astar(seed: int, rounds: int):
+    size = 20
+    graph = GridGraph(random_grid(seed, size, 0.15))
+    rng = np.random.default_rng(seed)
+    start, goal = free_cells(graph, rng, 2)
+    planner = DStarLite(graph, start, goal)
+    path = planner.plan()
+    for _ in range(rounds):
+        # the robot moves a few cells along its path, then senses changes anywhere
+        if path is not None and len(path.cells) > 3:
+            planner.move_to(path.cells[int(rng.integers(1, len(path.cells) - 1))])
+        cells = rng.choice(graph.size, int(rng.integers(1, 30)), replace=False)
+        cells = [int(c) for c in cells if c not in (planner.s_start, goal)]
+        costs = np.where(rng.random(len(cells)) < 0.5, INF, rng.uniform(1.0, 3.0, len(cells)))
+        planner.update_costs(cells, costs)
+        path = planner.plan()
+        reference = astar(graph, planner.s_start, goal)
+        if reference is None:
+            assert path is None
+        else:
+            assert path is not None
+            assert path.cost == reference.cost
+            assert_valid_path(graph, path.cells, planner.s_start, goal)
+
+
+def test_no_corner_cutting_between_two_obstacles():
+    cost = np.ones((3, 3))
+    cost[0, 1] = cost[1, 0] = INF  # a diagonal gap between (0,0) and (1,1)
+    graph = GridGraph(cost)
+    assert astar(graph, graph.cell_id(0, 0), graph.cell_id(1, 1)) is None
+    assert DStarLite(graph, graph.cell_id(0, 0), graph.cell_id(1, 1)).plan() is None
+
+
+def test_unreachable_goal_becomes_reachable_after_a_door_opens():
+    cost = np.ones((5, 9))
+    cost[:, 4] = INF  # a wall with no door
+    graph = GridGraph(cost)
+    planner = DStarLite(graph, graph.cell_id(2, 0), graph.cell_id(2, 8))
+    assert planner.plan() is None
+    assert planner.update_costs([graph.cell_id(2, 4)], 1.0) > 0
+    path = planner.plan()
+    assert path is not None
+    assert graph.cell_id(2, 4) in path.cells
+    assert path.cost == astar(graph, graph.cell_id(2, 0), graph.cell_id(2, 8)).cost
+
+
+def test_repair_on_the_synthetic_home_matches_astar_after_sensing_a_blob():
+    plan = synthetic_home(seed=3)
+    costmap = Costmap(plan.static, plan.origin, CostmapOptions())
+    graph = GridGraph(costmap.cost, costmap.resolution)
+    start = costmap.cell_id(np.array([1.0, 1.0]))
+    goal = costmap.cell_id(np.array([9.0, 9.0]))
+    planner = DStarLite(graph, start, goal)
+    first = planner.plan()
+    assert first is not None
+    assert first.cost == astar(graph, start, goal).cost
+    blob_centre = costmap.cell_centre(first.cells[len(first.cells) // 3])
+    angles = np.linspace(0, 2 * np.pi, 16, endpoint=False)
+    blob = blob_centre + 0.1 * np.c_[np.cos(angles), np.sin(angles)]
+    planner.move_to(first.cells[10])
+    cells, costs = costmap.mark(blob)
+    assert planner.update_costs(cells, costs) > 0
+    repaired = planner.plan()
+    assert repaired is not None
+    assert repaired.cost == astar(graph, first.cells[10], goal).cost
+    assert repaired.cost >= first.cost - graph.path_cost(first.cells[:11])
+    assert not set(repaired.cells) & set(np.flatnonzero(np.isinf(costmap.cost)).tolist())
+
+
+def test_graph_rejects_costs_below_one():
+    with pytest.raises(ValueError, match=">= 1"):
+        GridGraph(np.zeros((2, 2)))
