@@ -7,9 +7,13 @@ force/torque sensor, a three-fingered hand with fingertip force-sensor frames, a
 pan/tilt head with an RGB-D camera, a 360° laser frame, a speaker and a screen.
 
 In the simulation the base is driven kinematically (unicycle model integrated each
-step; navigation skills command ``(v, ω)`` or set the pose); joints are held by
-position motors.  The laser is a batch of pybullet ray casts; the camera renders with
-pybullet's TinyRenderer, which works in DIRECT mode without a display.
+step; navigation skills command ``(v, ω)`` or set the pose).  Joints are kinematic by
+default too: each step they move towards their targets at their velocity limits and
+physics does not move them, which is stable at the home's coarse step.  With
+``RobotOptions.dynamic_joints`` they are position motors under gravity instead, for
+manipulation skills that step physics finely (``HomeOptions.dt`` ≈ 1/240 s).
+The laser is a batch of pybullet ray casts; the camera renders with pybullet's
+TinyRenderer, which works in DIRECT mode without a display.
 """
 
 from __future__ import annotations
@@ -41,6 +45,7 @@ class RobotOptions:
     camera_near: float = 0.1  # [m]
     camera_far: float = 8.0  # [m]
     footprint_radius: float = 0.3  # [m] for occupancy inflation by navigation
+    dynamic_joints: bool = False  # joints as motors under gravity (needs a fine physics step)
 
 
 @dataclass(frozen=True)
@@ -93,6 +98,7 @@ class Robot:
         self.links: dict[str, int] = {"base_link": -1}
         self.limits: dict[str, tuple[float, float]] = {}
         self._efforts: dict[str, float] = {}
+        self._speeds: dict[str, float] = {}
         for j in range(pb.getNumJoints(self.body, physicsClientId=c)):
             info = pb.getJointInfo(self.body, j, physicsClientId=c)
             self.links[info[12].decode()] = j
@@ -101,7 +107,9 @@ class Robot:
                 self.joints[name] = j
                 self.limits[name] = (info[8], info[9])
                 self._efforts[name] = info[10]
+                self._speeds[name] = info[11] if info[11] > 0 else 1.0
         self._targets = dict.fromkeys(self.joints, 0.0)
+        self._q = dict.fromkeys(self.joints, 0.0)
         self._pose = np.array(self.start, dtype=float)
         self.command = (0.0, 0.0)  # (v [m/s], omega [rad/s])
         wrist = self.links["wrist_ft_sensor"]
@@ -132,10 +140,18 @@ class Robot:
 
     @property
     def moving(self) -> bool:
-        return self.command != (0.0, 0.0)
+        """True while the base is commanded to move or a joint is still travelling."""
+        return self.command != (0.0, 0.0) or self._q != self._targets
 
     def update(self, dt: float) -> None:
-        """Integrate the differential-drive (unicycle) model over ``dt`` [s]."""
+        """Move joints towards their targets and integrate the unicycle model over ``dt``."""
+        if not self.options.dynamic_joints and self._q != self._targets:
+            for name, goal in self._targets.items():
+                q = self._q[name]
+                if q != goal:
+                    step = self._speeds[name] * dt
+                    self._q[name] = goal if abs(goal - q) <= step else q + np.sign(goal - q) * step
+            self._apply_kinematic()
         v, w = self.command
         if v == 0.0 and w == 0.0:
             return
@@ -166,14 +182,29 @@ class Robot:
         return {n: s[0] for n, s in zip(names, states, strict=True)}
 
     def set_joint_positions(self, positions: dict[str, float], teleport: bool = True) -> None:
-        """Set joint targets (clipped to limits); ``teleport`` also resets the state."""
+        """Set joint targets (clipped to limits).
+
+        ``teleport`` puts the joints there at once; otherwise they travel at their
+        velocity limits over the next steps (:attr:`moving` until they arrive).
+        """
         for name, q in positions.items():
             lo, hi = self.limits[name]
             q = float(np.clip(q, lo, hi)) if lo < hi else float(q)
             self._targets[name] = q
             if teleport:
+                self._q[name] = q
                 pb.resetJointState(self.body, self.joints[name], q, physicsClientId=self.client)
         self._hold()
+
+    def after_physics(self) -> None:
+        """Undo what a physics step did to kinematic joints (called by :class:`Home`)."""
+        if not self.options.dynamic_joints:
+            self._apply_kinematic()
+
+    def _apply_kinematic(self) -> None:
+        c = self.client
+        for name, q in self._q.items():
+            pb.resetJointState(self.body, self.joints[name], q, 0.0, physicsClientId=c)
 
     def _hold(self) -> None:
         ids = [self.joints[n] for n in self._targets]

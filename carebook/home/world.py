@@ -282,6 +282,7 @@ class Home:
             pb.stepSimulation(physicsClientId=self.client)
             if dt != self.options.dt:
                 pb.setTimeStep(self.options.dt, physicsClientId=self.client)
+            self.robot.after_physics()
         self._poll()
         for callback in list(self._listeners):
             callback(self)

@@ -1,0 +1,90 @@
+"""Smart-home sensors and hub: events, state, subscribers, and injected faults."""
+
+from __future__ import annotations
+
+import pytest
+
+from carebook.home import Delay, Dropout, Home, Stuck, parse_time
+
+
+def _walk_to_kitchen(home: Home) -> None:
+    home.person.intentions.clear()
+    home.person.start("visit:medication_spot")
+    home.advance(60)
+
+
+def test_motion_sensors_report_active_then_inactive() -> None:
+    with Home("default", seed=0, start="10:00", script="quiet_evening") as home:
+        t0 = home.clock.now
+        _walk_to_kitchen(home)
+        kitchen = home.hub.events_since(t0, "motion_kitchen")
+        assert [e.value for e in kitchen] == ["active", "inactive"]
+        timeout = home.options.sensors.motion_timeout
+        arrived = home.hub.events_since(t0, "motion_medication")[0].time
+        assert kitchen[1].time - arrived >= timeout - 1.0
+        assert all(e.received == e.time for e in home.hub.events)
+        assert home.hub.state("motion_kitchen") == "inactive"
+        assert home.hub.state("motion_bedroom") == "inactive"
+        assert not home.hub.events_since(t0, "motion_bedroom")
+
+
+def test_subscribers_get_events_and_can_unsubscribe() -> None:
+    with Home("default", seed=0, start="10:00", script="quiet_evening") as home:
+        everything, kitchen = [], []
+        home.hub.subscribe(everything.append)
+        stop = home.hub.subscribe(kitchen.append, sensor="motion_kitchen")
+        _walk_to_kitchen(home)
+        assert kitchen and all(e.sensor == "motion_kitchen" for e in kitchen)
+        assert set(kitchen) <= set(everything)
+        stop()
+        n = len(kitchen)
+        _walk_to_kitchen(home)
+        assert len(kitchen) == n
+
+
+def test_dropout_loses_events_in_its_window() -> None:
+    with Home("default", seed=0, start="10:00", script="quiet_evening") as home:
+        t0 = home.clock.now
+        home.hub.inject(Dropout("motion_kitchen", start=t0, end=t0 + 3600))
+        _walk_to_kitchen(home)
+        assert not home.hub.events_since(t0, "motion_kitchen")
+        assert home.hub.events_since(t0, "motion_medication")  # others unaffected
+
+
+def test_delay_shifts_delivery_but_keeps_the_time_it_happened() -> None:
+    with Home("default", seed=0, start="10:00", script="quiet_evening") as home:
+        t0 = home.clock.now
+        home.hub.inject(Delay("motion_medication", seconds=30.0))
+        seen = []
+        home.hub.subscribe(lambda e: seen.append((home.clock.now, e)), "motion_medication")
+        home.person.intentions.clear()
+        home.person.start("visit:medication_spot")
+        home.advance(20)
+        assert home.hub.state("motion_medication") == "inactive"  # not delivered yet
+        home.advance(40)
+        event = home.hub.events_since(t0, "motion_medication")[0]
+        assert event.received == pytest.approx(event.time + 30.0)
+        assert seen[0][0] >= event.received
+
+
+def test_stuck_sensor_keeps_its_value() -> None:
+    with Home("default", seed=0, start="21:55", script="opens_door_2200") as home:
+        home.hub.inject(Stuck("front_door_contact", value="closed"))
+        home.advance_to("22:02")
+        assert home.door_open("front")  # the door really is open
+        assert home.hub.state("front_door_contact") == "closed"
+        assert not home.hub.events_since(parse_time("21:55"), "front_door_contact")
+        home.hub.clear_faults()
+
+
+def test_unknown_sensor_fault_is_refused() -> None:
+    with Home("default") as home, pytest.raises(KeyError, match="unknown sensor"):
+        home.hub.inject(Dropout("smoke_alarm"))
+
+
+def test_every_layout_sensor_is_on_the_hub() -> None:
+    for name in ("default", "apartment"):
+        with Home(name) as home:
+            assert set(home.hub.sensor_ids) == {s.id for s in home.layout.sensors}
+            kinds = {s.kind for s in home.layout.sensors}
+            assert kinds == {"motion", "contact"}
