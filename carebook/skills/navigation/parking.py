@@ -1,0 +1,241 @@
+"""Parking-pose selection by task (seed 001 §4.1.1, "Parking Position Selection").
+
+Given a target pose ``(X_T, Y_T, θ_T)`` and the task ``T``, candidate robot poses lie on
+circles around the target whose radius the task sets:
+
+* **person** (activity monitoring, communication; one step): outside the 1.2 m personal
+  space of proxemics, in front of the person and facing them;
+* **surface** (first step of grasping and of release): within the 1.5 m range of the
+  object detector, on the accessible side of the table or shelf;
+* **grasp** (second step, once the pill box is seen): within ~1 m of it, the manipulator
+  workspace that avoids singularities;
+* **release** (second step): within ~1 m of the centre of the largest clear part of the
+  surface (:func:`largest_clear_spot`).
+
+Every candidate faces the target.  The robot's footprint must fit among the obstacles:
+a KD-tree (:class:`scipy.spatial.cKDTree`) over the obstacle points is searched with a
+neighbourhood radius equal to the footprint radius, and candidates with a point inside
+are dropped.  The target must also be in sight — no obstacle point on the segment from
+the candidate to the target, outside the target's own radius — since the robot parks to
+look at the person or the object (the seed's "active vision benefits"; without it a pose
+behind a thin wall would pass).  Among the rest the one at the smallest *Euclidean*
+distance from the robot
+is chosen, as in the seed; :func:`select_parking` returns them all in that order, so the
+navigate skill can fall back to the next one when the first is unreachable by path.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from enum import StrEnum
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+
+class ParkingTask(StrEnum):
+    """What the robot parks for; it sets the ring of candidate poses."""
+
+    PERSON = "person"
+    SURFACE = "surface"
+    GRASP = "grasp"
+    RELEASE = "release"
+
+
+@dataclass(frozen=True)
+class ParkingOptions:
+    """Radii, sampling and footprint of parking-pose selection (§4.1.1)."""
+
+    personal_space: float = 1.2  # [m] proxemics radius; the robot stays outside it
+    person_ring: tuple[float, float] = (1.3, 1.7)  # [m] candidate radii around a person
+    facing_sector: float = math.radians(60.0)  # [rad] half-angle in front of a person
+    detection_range: float = 1.5  # [m] object detector limit (§3.2), surface task
+    surface_min: float = 0.5  # [m] innermost ring around a surface centre
+    arm_reach: float = 1.0  # [m] manipulator workspace, grasp and release tasks
+    arm_min: float = 0.45  # [m] innermost ring around a small object
+    footprint_radius: float = 0.32  # [m] KD-tree neighbourhood radius (robot footprint)
+    sight_step: float = 0.04  # [m] spacing of the line-of-sight samples
+    sight_clearance: float = 0.03  # [m] an obstacle point this close blocks the sight
+    rings: int = 4  # [-] circles between the inner and outer radius
+    angles: int = 72  # [-] candidates per circle (every 5°)
+
+
+@dataclass(frozen=True)
+class ParkingTarget:
+    """A target pose and the side it may be approached from.
+
+    ``sector`` is the half-angle around ``θ`` (the direction the target faces, e.g. a
+    person's gaze or a shelf's front) where the robot may park; ``π`` means any side.
+    """
+
+    x: float  # [m]
+    y: float  # [m]
+    theta: float = 0.0  # [rad]
+    task: ParkingTask = ParkingTask.PERSON
+    sector: float = math.pi  # [rad]
+    radius: float = 0.35  # [m] the target's own extent: its points do not block the sight
+
+
+@dataclass(frozen=True)
+class ParkingPose:
+    """A chosen parking pose, facing the target."""
+
+    x: float  # [m]
+    y: float  # [m]
+    theta: float  # [rad]
+    radius: float  # [m] distance to the target
+    robot_distance: float  # [m] Euclidean distance from the robot (the selection criterion)
+
+    @property
+    def xy(self) -> np.ndarray:
+        return np.array([self.x, self.y])
+
+    @property
+    def pose(self) -> np.ndarray:
+        return np.array([self.x, self.y, self.theta])
+
+
+@dataclass(frozen=True)
+class ParkingResult:
+    """All candidates, which ones are feasible, and the feasible ones by preference."""
+
+    target: ParkingTarget
+    candidates: np.ndarray  # (n, 3) x, y, θ [m, m, rad]
+    feasible: np.ndarray  # (n,) bool: footprint clear (and free in the cost map)
+    ranked: list[ParkingPose]  # feasible candidates, closest to the robot first
+
+    @property
+    def chosen(self) -> ParkingPose | None:
+        return self.ranked[0] if self.ranked else None
+
+
+def ring_radii(task: ParkingTask, options: ParkingOptions) -> tuple[float, float]:
+    """Inner and outer radius of the candidate circles for a task."""
+    o = options
+    if task is ParkingTask.PERSON:
+        inner = max(o.person_ring[0], o.personal_space + 1e-6)
+        return inner, max(inner, o.person_ring[1])
+    if task is ParkingTask.SURFACE:
+        return o.surface_min, o.detection_range
+    return o.arm_min, o.arm_reach
+
+
+def candidate_poses(target: ParkingTarget, options: ParkingOptions) -> np.ndarray:
+    """Poses on the task's circles inside the target's sector, each facing the target."""
+    inner, outer = ring_radii(target.task, options)
+    radii = np.linspace(inner, outer, max(options.rings, 1))
+    half = min(target.sector, math.pi)
+    count = max(round(options.angles * half / math.pi), 1)
+    offsets = np.linspace(-half, half, count, endpoint=half < math.pi)
+    bearing = target.theta + offsets  # direction from the target to the robot
+    rr, bb = np.meshgrid(radii, bearing, indexing="ij")
+    x = target.x + rr * np.cos(bb)
+    y = target.y + rr * np.sin(bb)
+    theta = np.angle(np.exp(1j * (bb + math.pi)))  # face the target
+    return np.c_[x.ravel(), y.ravel(), theta.ravel()]
+
+
+def select_parking(
+    target: ParkingTarget,
+    robot_xy: np.ndarray,
+    obstacles: np.ndarray,
+    options: ParkingOptions | None = None,
+    is_free: Callable[[np.ndarray], bool] | None = None,
+) -> ParkingResult:
+    """Choose where to park for ``target`` (§4.1.1).
+
+    Parameters
+    ----------
+    target
+        Target pose, task and approachable sector.
+    robot_xy
+        The robot's current position [m].
+    obstacles
+        ``(n, 2)`` obstacle points of the metric map [m] (the target itself included,
+        e.g. the person's or the table's outline).
+    options
+        Radii, sampling and footprint radius.
+    is_free
+        Optional extra test of a candidate position, e.g. "inside the cost map and not
+        lethal" (:meth:`Costmap.is_free`).
+
+    Returns
+    -------
+    ParkingResult
+        ``chosen`` is ``None`` when no candidate fits.
+    """
+    o = options or ParkingOptions()
+    candidates = candidate_poses(target, o)
+    points = np.asarray(obstacles, dtype=float).reshape(-1, 2)
+    feasible = np.ones(len(candidates), dtype=bool)
+    if len(points):
+        nearest, _ = cKDTree(points).query(
+            candidates[:, :2], k=1, distance_upper_bound=o.footprint_radius
+        )
+        feasible &= np.isinf(nearest)  # no obstacle point within the footprint radius
+        feasible &= _in_sight(candidates, target, cKDTree(points), o)
+    if is_free is not None:
+        feasible &= np.array([is_free(c[:2]) for c in candidates], dtype=bool)
+    radius = np.hypot(candidates[:, 0] - target.x, candidates[:, 1] - target.y)
+    distance = np.hypot(*(candidates[:, :2] - np.asarray(robot_xy, dtype=float)[:2]).T)
+    order = [i for i in np.argsort(distance, kind="stable") if feasible[i]]
+    ranked = [
+        ParkingPose(*(float(c) for c in candidates[i]), float(radius[i]), float(distance[i]))
+        for i in order
+    ]
+    return ParkingResult(target, candidates, feasible, ranked)
+
+
+def _in_sight(
+    candidates: np.ndarray, target: ParkingTarget, tree: cKDTree, options: ParkingOptions
+) -> np.ndarray:
+    """True where the segment candidate → target (outside the target radius) is clear."""
+    start = candidates[:, :2]
+    span = np.array([target.x, target.y]) - start
+    length = np.hypot(span[:, 0], span[:, 1])
+    reach = np.maximum(length - target.radius, 0.0)  # stop at the target's own extent
+    steps = np.arange(0.0, float(reach.max(initial=0.0)) + options.sight_step, options.sight_step)
+    frac = steps[None, :] / np.maximum(length[:, None], 1e-9)
+    samples = start[:, None, :] + frac[..., None] * span[:, None, :]
+    nearest, _ = tree.query(samples.reshape(-1, 2), distance_upper_bound=options.sight_clearance)
+    blocked = np.isfinite(nearest).reshape(frac.shape) & (steps[None, :] <= reach[:, None])
+    return ~blocked.any(axis=1)
+
+
+def largest_clear_spot(
+    surface: np.ndarray, objects: np.ndarray, margin: float = 0.05, step: float = 0.02
+) -> np.ndarray:
+    """Centre of the largest clear part of a surface, for releasing an object (§4.1.1).
+
+    The seed takes the largest convex hull on the surface plane that encloses no object.
+    Here the surface is a convex polygon and the spot is the point of it farthest from
+    both the objects on it and its edges (the centre of the largest empty disc), found on
+    a ``step`` grid — the same answer for a clear rectangle, and robust to clutter.
+
+    Parameters
+    ----------
+    surface
+        ``(k, 2)`` convex outline of the surface, counter-clockwise [m].
+    objects
+        ``(n, 2)`` points of the objects standing on it [m].
+    margin
+        Keep this far from the edges [m].
+    step
+        Grid spacing [m].
+    """
+    surface = np.asarray(surface, dtype=float)
+    lo, hi = surface.min(axis=0), surface.max(axis=0)
+    gx, gy = np.meshgrid(np.arange(lo[0], hi[0] + step, step), np.arange(lo[1], hi[1] + step, step))
+    grid = np.c_[gx.ravel(), gy.ravel()]
+    a, d = surface, np.roll(surface, -1, axis=0) - surface
+    cross = d[None, :, 0] * (grid[:, None, 1] - a[None, :, 1]) - d[None, :, 1] * (
+        grid[:, None, 0] - a[None, :, 0]
+    )
+    edge_distance = (cross / np.hypot(d[:, 0], d[:, 1])).min(axis=1) - margin
+    clearance = edge_distance
+    objects = np.asarray(objects, dtype=float).reshape(-1, 2)
+    if len(objects):
+        clearance = np.minimum(clearance, cKDTree(objects).query(grid)[0])
+    return grid[int(np.argmax(clearance))]
