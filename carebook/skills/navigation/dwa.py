@@ -100,7 +100,9 @@ def robot_polygon(base: np.ndarray, arm: np.ndarray | None = None) -> np.ndarray
 def rectangle(length: float, width: float, x_offset: float = 0.0) -> np.ndarray:
     """A ``length × width`` rectangle centred at ``(x_offset, 0)``, counter-clockwise."""
     hx, hy = length / 2.0, width / 2.0
-    return [*np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]]), x_offset, 0.0]
+    corners = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
+    corners[:, 0] += x_offset
+    return corners
 
 
 def points_in_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
