@@ -1,0 +1,102 @@
+"""``carebook bench home`` — how fast the simulated home builds, steps and renders.
+
+Figures: build time per layout (target ≤ 1 s), simulation steps per second with the
+robot driving and the person walking (target ≥ 1,000), laser scan time and RGB-D
+camera frame time (TinyRenderer, DIRECT mode).  Wall-clock time is measured here with
+``perf_counter`` only; the simulation itself never reads it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+
+import carebook
+
+HELP = "time the simulated home: build, steps/s with robot and person moving, camera frame"
+TARGET_BUILD = 1.0  # [s]
+TARGET_STEPS = 1000.0  # [steps/s]
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--json", action="store_true", help="print figures as JSON")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--steps", type=int, default=None, help="simulation steps to time")
+
+
+def measure(seed: int = 0, steps: int | None = None) -> dict:
+    """Run the measurements and return the figures."""
+    from carebook.home import Home
+
+    small = carebook.running_as_test()
+    steps = steps or (300 if small else 5000)
+    figures: dict = {"seed": seed, "build_s": {}}
+    for layout in ("default", "apartment"):
+        times = []
+        for _ in range(1 if small else 3):
+            t0 = time.perf_counter()
+            Home(layout, seed=seed).close()
+            times.append(time.perf_counter() - t0)
+        figures["build_s"][layout] = min(times)
+    with Home("default", seed=seed, script="quiet_evening") as home:
+        spots = ["medication_spot", "front_door_inside", "bed_side", "sofa_seat"]
+        home.person.intentions.clear()
+        home.robot.set_base_pose(1.5, 2.0, 0.0)
+        home.robot.drive(0.3, 0.4)  # a circle in the hall
+        home.robot.set_joint_positions({"turntable_joint": 1.5, "elevation_joint": 0.4},
+                                       teleport=False)
+        t0, k, swing = time.perf_counter(), 0, 1.5
+        for i in range(steps):
+            if not home.person.busy:
+                home.person.start(f"visit:{spots[k % len(spots)]}")
+                k += 1
+            if i % 100 == 50:
+                swing = -swing
+                home.robot.set_joint_positions({"turntable_joint": swing}, teleport=False)
+            home.step()
+        elapsed = time.perf_counter() - t0
+        figures["steps_per_s"] = steps / elapsed
+        figures["sim_seconds_per_s"] = steps * home.options.dt / elapsed
+        figures["person_walks"] = k
+        frames = []
+        for _ in range(3 if small else 10):
+            t0 = time.perf_counter()
+            home.robot.camera_image(home.clock.now)
+            frames.append(time.perf_counter() - t0)
+        figures["camera_frame_ms"] = 1000 * statistics.median(frames)
+        figures["camera_size"] = [home.robot.options.camera_width,
+                                  home.robot.options.camera_height]
+        scans = []
+        for _ in range(10 if small else 100):
+            t0 = time.perf_counter()
+            home.robot.laser_scan(home.clock.now)
+            scans.append(time.perf_counter() - t0)
+        figures["laser_scan_ms"] = 1000 * statistics.median(scans)
+    with Home("default", seed=seed, start="19:00", behaviour="late") as home:
+        t0 = time.perf_counter()
+        home.advance(4 * 3600)  # a drawn evening: doses, bedtime, maybe the door
+        figures["evening_4h_s"] = time.perf_counter() - t0
+        figures["evening_events"] = len(home.hub.events)
+    figures["meets_targets"] = bool(max(figures["build_s"].values()) <= TARGET_BUILD
+                                    and figures["steps_per_s"] >= TARGET_STEPS)
+    return figures
+
+
+def run(args: argparse.Namespace) -> int:
+    figures = measure(args.seed, args.steps)
+    if args.json:
+        print(json.dumps(figures, indent=2))
+        return 0
+    for layout, seconds in figures["build_s"].items():
+        print(f"build {layout:<10} {seconds * 1000:8.1f} ms   (target <= {TARGET_BUILD:.0f} s)")
+    print(f"steps/s (robot + person moving) {figures['steps_per_s']:8.0f}"
+          f"   (target >= {TARGET_STEPS:.0f}; {figures['sim_seconds_per_s']:.0f}x real time)")
+    w, h = figures["camera_size"]
+    print(f"camera frame {w}x{h}        {figures['camera_frame_ms']:8.1f} ms")
+    print(f"laser scan (360 rays)           {figures['laser_scan_ms']:8.2f} ms")
+    print(f"a 4 h evening (late stage)      {figures['evening_4h_s'] * 1000:8.1f} ms"
+          f"   ({figures['evening_events']} sensor events)")
+    print("targets met" if figures["meets_targets"] else "TARGETS NOT MET")
+    return 0
