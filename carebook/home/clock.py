@@ -45,7 +45,8 @@ class Clock:
     Examples
     --------
     >>> clock = Clock.at("19:30")
-    >>> clock.advance(1800.0); clock.time_of_day
+    >>> _ = clock.advance(1800.0)
+    >>> clock.time_of_day
     '20:00:00'
     """
 

@@ -266,7 +266,8 @@ class Home:
 
     # -- time -----------------------------------------------------------------------------
     def on_step(self, callback: Callable[[Home], None]) -> Callable[[], None]:
-        """Call ``callback(home)`` after every step; returns an unsubscribe function."""
+        """Call ``callback(home)`` after every step (and after each idle jump of
+        :meth:`advance`); returns an unsubscribe function."""
         self._listeners.append(callback)
         return lambda: self._listeners.remove(callback)
 
@@ -295,7 +296,7 @@ class Home:
         """
         end = self.clock.now + float(seconds)
         while self.clock.now < end - 1e-9:
-            if self.person.busy or self.robot.moving or self._held or self._listeners:
+            if self.person.busy or self.robot.moving or self._held:
                 self.step(min(self.options.dt, end - self.clock.now))
                 continue
             wake = min(self.person.next_wake(), self.hub.next_delivery(), end,
@@ -305,6 +306,8 @@ class Home:
                 self.clock.advance(wake - self.clock.now)
                 self.person.update(0.0)
                 self._poll()
+                for callback in list(self._listeners):
+                    callback(self)
             else:
                 self.step(min(self.options.dt, end - self.clock.now))
 

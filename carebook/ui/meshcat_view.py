@@ -244,9 +244,15 @@ class HomeView:
         return self.vis.jupyter_cell(height=height)
 
     def close(self) -> None:
+        """Stop a live view's server subprocess (static views hold nothing)."""
         if self.window is None:
-            self.vis.window.server_proc.kill()
-            self.vis.window.server_proc.wait()
+            window = self.vis.window
+            window.zmq_socket.close(linger=0)
+            window.server_proc.kill()
+            window.server_proc.wait()
+            for stream in (window.server_proc.stdout, window.server_proc.stderr):
+                if stream is not None:
+                    stream.close()
 
 
 class EpisodeRecorder:
