@@ -17,7 +17,7 @@ from collections.abc import Sequence
 from carebook.errors import CarebookError
 
 #: Subcommand name -> module under carebook.commands; listed only if the module exists.
-COMMANDS = ("demo", "plan", "home", "customise", "history", "bench")
+COMMANDS = ("demo", "plan", "home", "customize", "customise", "protocols", "history", "bench")
 
 
 def _available(package: str, names: Sequence[str]) -> list[str]:
