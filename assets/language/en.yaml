@@ -37,3 +37,35 @@ objects:
   door_after_video: "the front door"
   caregiver: "you"
   emergency: "emergency personnel"
+  # things and contacts of caregivers' customisations (assets/vocabulary/words.yaml)
+  bottle: "the medication bottle"
+  glasses: "the glasses"
+  water: "a glass of water"
+  pill_box: "the pill box"
+  light: "the light"
+  hall_light: "the hall light"
+  radio: "the radio"
+  music: "calm music"
+  police: "the police"
+  family: "a family member"
+  neighbour: "the neighbour"
+  doctor: "the doctor"
+# Wording of the steps a caregiver's customisation adds (carebook.knowledge): a sentence
+# per step verb ({object} is the step's object) and, for a step with outcomes, the
+# phrases for its success observed true / false.
+customisation:
+  steps:
+    find: "The robot looks for {object}."
+    show: "The robot shows the person where {object} is."
+    report: "The robot calls you: it cannot find {object}."
+    bring: "The robot brings the person {object}."
+    turn_on: "The robot turns on {object}."
+    play: "The robot plays {object}."
+    call: "The robot calls {object}."
+    text: "The robot sends a message to {object}."
+    reach: "The robot checks whether it has reached {object}."
+    hand_over: "The robot hands over to {object}."
+    note: "The robot notes that it could not reach {object}."
+  outcomes:
+    find: {"true": "it finds {object}", "false": "it cannot find {object}"}
+    reach: {"true": "it has reached {object}", "false": "it cannot reach {object}"}

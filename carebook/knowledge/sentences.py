@@ -1,0 +1,381 @@
+"""Controlled sentences: parse a caregiver's instruction into the facts it states.
+
+Seed 000, "A Knowledge-engineering-enhanced AI planner": open-ended answers are written
+"in a pre-defined language structure, so the generator can automatically retrieve the
+facts in the sentence (such as subjects, verbs, and objects)".  Here that structure is
+a lark LALR grammar (``sentences.lark``) whose words are generated from the vocabulary:
+"If the person cannot find the bottle, find the bottle" gives the verb ``find``, the
+object ``bottle`` and the condition it attaches to (``is_off mediciness``).
+
+The grammar is a whitelist.  Before parsing, a sentence must be short ASCII text of
+letters, spaces, apostrophes and commas with at most a final full stop, so parentheses,
+PDDL keywords, ``?`` variables, quotes, control characters and unicode look-alikes
+never reach the domain; only vocabulary keys (checked slugs) do.  A sentence that does
+not parse raises :class:`AnswerError` naming the question, quoting the sentence, listing
+the accepted forms and suggesting the closest sentence that parses.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+from lark import Lark, Token, Tree
+from lark.exceptions import LarkError, UnexpectedInput
+
+from carebook.knowledge.errors import AnswerError
+from carebook.knowledge.vocabulary import Vocabulary
+
+MAX_LENGTH = 200  # [characters] longest sentence accepted
+ALLOWED = re.compile(r"[A-Za-z ,.']*\Z")
+_GRAMMAR = Path(__file__).with_name("sentences.lark")
+_KEYWORDS = {"IF": "if", "ONLY": "only", "THEN": "then", "BEFORE": "before", "COMMA": ",",
+             "PERIOD": "."}
+
+
+@dataclass(frozen=True)
+class Instruction:
+    """The facts of one controlled sentence.
+
+    Attributes
+    ----------
+    sentence
+        The sentence as normalised (one space between words).
+    form
+        ``"if"`` (If C, do X / Do X if C), ``"only_if"`` (Do X only if C) or
+        ``"before"`` (Before S, do X).
+    verb, target
+        The verb key and the key of the thing or contact it acts on.
+    condition
+        Key of the protocol condition (``medication_not_taken``), or None.
+    contact, state
+        For a condition on a contact ("the caregiver is not reachable").
+    step
+        Key of the baseline step, for ``"before"``.
+    said
+        The caregiver's own words for the condition or step ("the person cannot find
+        the bottle"), for plain-language explanations.
+    question
+        The question the sentence answers.
+    """
+
+    sentence: str
+    form: str
+    verb: str
+    target: str
+    condition: str | None = None
+    contact: str | None = None
+    state: str | None = None
+    step: str | None = None
+    said: str = ""
+    question: str = "instructions"
+
+
+def normalise(text: str) -> str:
+    """One space between words, plain apostrophes, no blanks at the ends."""
+    return " ".join(text.replace("\u2019", "'").split(" ")).strip()
+
+
+def _regex(phrase: str) -> str:
+    return "/" + re.escape(phrase).replace("\\ ", " ") + "(?![a-z'])/i"
+
+
+@dataclass
+class _Words:
+    """The generated part of the grammar: terminal name -> (category, key, phrase)."""
+
+    terminals: dict[str, tuple[str, str, str]]
+    text: str
+
+
+def _generated(vocabulary: Vocabulary) -> _Words:
+    terminals: dict[str, tuple[str, str, str]] = {}
+    rules: dict[str, list[str]] = {"verb": [], "target": [], "contact": [], "cond": [],
+                                   "state": [], "step": []}
+    seen: dict[tuple[str, str], str] = {}
+
+    def add(category: str, prefix: str, key: str, phrase: str, *rule_names: str) -> None:
+        owner = seen.setdefault((prefix, phrase), key)
+        if owner != key:
+            raise ValueError(f"phrase {phrase!r} means both '{owner}' and '{key}'")
+        name = f"{prefix}_{len(terminals)}"
+        terminals[name] = (category, key, phrase)
+        for rule in rule_names:
+            rules[rule].append(name)
+
+    for verb in vocabulary.verbs.values():
+        if not verb.internal:
+            for phrase in verb.says:
+                add("verb", "VERB", verb.key, phrase, "verb")
+    for thing in vocabulary.things.values():
+        prefix = "CONTACT" if thing.kind == "contact" else "THING"
+        for phrase in thing.says:
+            add(thing.kind, prefix, thing.key, phrase,
+                *(("target", "contact") if thing.kind == "contact" else ("target",)))
+    for condition in vocabulary.conditions.values():
+        for phrase in condition.says:
+            add("condition", "COND", condition.key, phrase, "cond")
+    for state in vocabulary.states.values():
+        for phrase in state.says:
+            add("state", "STATE", state.key, phrase, "state")
+    for step in vocabulary.steps.values():
+        for phrase in step.says:
+            add("step", "STEP", step.key, phrase, "step")
+    lines = [f"{rule}: {' | '.join(names)}" for rule, names in rules.items() if names]
+    lines += [f"{rule}: COND_NONE" for rule, names in rules.items() if not names]
+    lines.append('COND_NONE: "\\x00"')
+    lines += [f"{name}: {_regex(phrase)}" for name, (_, _, phrase) in terminals.items()]
+    return _Words(terminals, "\n".join(lines) + "\n")
+
+
+class SentenceParser:
+    """The controlled-sentence parser of one protocol's vocabulary."""
+
+    def __init__(self, vocabulary: Vocabulary) -> None:
+        self.vocabulary = vocabulary
+        self.words = _generated(vocabulary)
+        grammar = _GRAMMAR.read_text(encoding="utf-8") + "\n" + self.words.text
+        self.lark = Lark(grammar, parser="lalr", lexer="contextual", start="start")
+
+    # -- the accepted forms ---------------------------------------------------------
+    def forms(self) -> list[str]:
+        """The sentence forms with an example each, for error messages and the form."""
+        v = self.vocabulary
+        condition = next(iter(v.conditions.values()), None)
+        step = next(iter(v.steps.values()), None)
+        out = []
+        if condition is not None:
+            out.append(f"If <condition>, <action>.   e.g. \"If {condition.phrase}, "
+                       f"{self._example_action()}.\"")
+        if v.calls:
+            contact = v.things[next(iter(v.calls))].phrase
+            state = next(iter(v.states.values())).says[0]
+            out.append(f"<action> only if <contact> {state}.   e.g. \"Call the police only "
+                       f"if {contact} {state}.\"")
+        if step is not None:
+            out.append(f"Before <step>, <action>.   e.g. \"Before {step.phrase}, turn on "
+                       f"the light.\"")
+        out.append("<action> is a verb and a thing: " + ", ".join(
+            f"{verb.says[0]} ..." for verb in v.verbs.values() if not verb.internal))
+        return out
+
+    def _example_action(self) -> str:
+        return "find the bottle" if "find" in self.vocabulary.verbs else "call the caregiver"
+
+    # -- parsing --------------------------------------------------------------------
+    def parse(self, text: object, question: str = "instructions",
+              number: int | None = None) -> Instruction:
+        """Parse one sentence into an :class:`Instruction`.
+
+        Raises
+        ------
+        AnswerError
+            If the text is not a string, too long, holds characters outside the
+            whitelist, does not parse, or pairs a verb with something it cannot act on.
+        """
+        def fail(problem: str, suggestion: str | None = None) -> AnswerError:
+            shown = text if isinstance(text, str) else repr(text)
+            return AnswerError(question, problem, shown, self.forms(), suggestion, number)
+
+        if not isinstance(text, str):
+            raise fail("an instruction is a sentence (text)")
+        if len(text) > MAX_LENGTH:
+            raise fail(f"the sentence is longer than {MAX_LENGTH} characters; write one "
+                       "short instruction per sentence")
+        sentence = normalise(text)
+        if not ALLOWED.match(sentence):
+            bad = next(c for c in sentence if not ALLOWED.match(c))
+            kind = "" if bad.isascii() else ", not plain ASCII,"
+            raise fail(f"the character {bad!a}{kind} is not allowed: write plain "
+                       "words, commas and a final full stop")
+        if not sentence:
+            raise fail("the sentence is empty")
+        try:
+            tree = self.lark.parse(sentence)
+        except UnexpectedInput as error:
+            at = _position(error, sentence)
+            found = sentence[at:].split(" ")[0] or "the end"
+            raise fail(f"carebook does not understand this sentence (at {found!r})",
+                       self.suggest(sentence)) from None
+        except LarkError:
+            raise fail("carebook does not understand this sentence",
+                       self.suggest(sentence)) from None
+        instruction = self._facts(tree, sentence, question)
+        problem, suggestion = self._check(instruction)
+        if problem:
+            raise fail(problem, suggestion)
+        return instruction
+
+    def _facts(self, tree: Tree, sentence: str, question: str) -> Instruction:
+        form_tree = next(c for c in tree.children if isinstance(c, Tree))
+        form = {"if_then": "if", "then_if": "if", "only_if": "only_if",
+                "before": "before"}[str(form_tree.data)]
+        found: dict[str, list[tuple[str, str]]] = {}
+        for token in form_tree.scan_values(lambda t: isinstance(t, Token)):
+            entry = self.words.terminals.get(token.type)
+            if entry is not None:
+                found.setdefault(entry[0], []).append((entry[1], entry[2]))
+        verb = found["verb"][0][0]
+        targets = [*found.get("thing", []), *found.get("contact", [])]
+        # the action's target comes first in an action-first form, after the condition
+        # contact in "If <contact> is not reachable, <action>"
+        action_tree = next(form_tree.find_data("action"))
+        target = next(self.words.terminals[t.type][1]
+                      for t in action_tree.scan_values(lambda t: isinstance(t, Token))
+                      if self.words.terminals.get(t.type, ("",))[0] in ("thing", "contact"))
+        condition = found.get("condition", [(None, "")])[0]
+        step = found.get("step", [(None, "")])[0]
+        state = found.get("state", [(None, "")])[0]
+        contact = None
+        said = condition[1] or step[1]
+        if state[0] is not None:
+            cond_tree = next(form_tree.find_data("condition"))
+            contact_token = next(t for t in cond_tree.scan_values(
+                lambda t: isinstance(t, Token)) if t.type.startswith("CONTACT"))
+            contact = self.words.terminals[contact_token.type][1]
+            said = f"{self.words.terminals[contact_token.type][2]} {state[1]}"
+        del targets
+        return Instruction(sentence, form, verb, target, condition[0], contact, state[0],
+                           step[0], said, question)
+
+    def _check(self, ins: Instruction) -> tuple[str | None, str | None]:
+        """(what makes no sense, a better sentence) -- (None, None) when all is well."""
+        v = self.vocabulary
+        verb, thing = v.verbs[ins.verb], v.things[ins.target]
+        if thing.type not in verb.takes:
+            can = [t.phrase for t in v.things.values() if t.type in verb.takes]
+            said = next(p for p in thing.says if p in ins.sentence.lower())
+            start = ins.sentence.lower().find(said)
+            better = (_tidy(ins.sentence[:start] + can[0] + ins.sentence[start + len(said):])
+                      if can and start >= 0 else None)
+            return (f"the robot cannot {verb.says[0]} {thing.phrase}; it can "
+                    f"{verb.says[0]} {', '.join(can)}", better)
+        if ins.contact is not None and ins.contact not in v.calls:
+            callable_ = [v.things[c].phrase for c in v.calls]
+            detail = (f"it only calls {', '.join(callable_)}" if callable_
+                      else "this protocol has no phone call to check")
+            return (f"the robot cannot tell whether {v.things[ins.contact].phrase} can be "
+                    f"reached: {detail}", None)
+        return None, None
+
+    # -- suggestions ----------------------------------------------------------------
+    def _try(self, text: str) -> tuple[bool, int]:
+        """(parses and makes sense, how far the parse got; 10**6 when it parses)."""
+        try:
+            tree = self.lark.parse(text)
+        except UnexpectedInput as error:
+            return False, _position(error, text)
+        except LarkError:
+            return False, 0
+        if self._check(self._facts(tree, text, ""))[0]:
+            return False, len(text) - 1
+        return True, 10**6
+
+    def _expected(self, text: str) -> tuple[int, list[str]]:
+        try:
+            self.lark.parse(text)
+        except UnexpectedInput as error:
+            names = getattr(error, "expected", None) or getattr(error, "allowed", None) or ()
+            phrases = []
+            for name in sorted(names):
+                if name in self.words.terminals:
+                    phrases.append(self.words.terminals[name][2])
+                elif name in _KEYWORDS:
+                    phrases.append(_KEYWORDS[name])
+            return _position(error, text), phrases
+        except LarkError:
+            return 0, []
+        return len(text), []
+
+    def suggest(self, sentence: str) -> str | None:
+        """The closest sentence that parses: repair word by word, else the closest form."""
+        text = sentence
+        for _ in range(4):
+            at, phrases = self._expected(text)
+            if at >= len(text) and not phrases:
+                break
+            rest = text[at:]
+            words = re.findall(r"[A-Za-z']+|[,.]", rest)
+            best: tuple[tuple[bool, int, float], str] | None = None
+            for phrase in phrases:
+                size = len(phrase.split(" "))
+                segment = " ".join(words[:size])
+                ratio = difflib.SequenceMatcher(None, segment.lower(), phrase).ratio()
+                candidates = []
+                if ratio >= 0.6:
+                    end = at + _span(rest, words[:size])
+                    candidates.append((text[:at] + phrase + text[end:], ratio))
+                if phrase in (",", "if", "then") or ratio < 0.6:
+                    joiner = "" if phrase == "," else " "
+                    candidates.append(((text[:at].rstrip() + joiner + phrase + " "
+                                        + rest).strip(), 0.5))
+                for candidate, score in candidates:
+                    ok, reached = self._try(candidate)
+                    key = (ok, reached, score)
+                    if reached > at and (best is None or key > best[0]):
+                        best = (key, candidate)
+            if best is None:
+                break
+            text = " ".join(best[1].split())
+            if best[0][0]:
+                return _tidy(text)
+        if self._try(text)[0] and text != sentence:
+            return _tidy(text)
+        close = difflib.get_close_matches(sentence.lower(), self.examples(), n=1, cutoff=0.5)
+        return _tidy(close[0]) if close else None
+
+    @cache  # noqa: B019 -- one parser per vocabulary, kept for the process
+    def examples(self) -> list[str]:
+        """Every sentence of the main forms with each word's first phrase."""
+        v = self.vocabulary
+        actions = [f"{verb.says[0]} {thing.phrase}" for verb in v.verbs.values()
+                   if not verb.internal for thing in v.things.values()
+                   if thing.type in verb.takes]
+        out = [f"If {c}, {a}." for cond in v.conditions.values() for c in cond.says
+               for a in actions]
+        out += [f"Before {s}, {a}." for step in v.steps.values() for s in step.says
+                for a in actions]
+        for contact in v.calls:
+            for state in v.states.values():
+                out += [f"{a[:1].upper()}{a[1:]} only if {v.things[contact].phrase} "
+                        f"{state.says[0]}." for a in actions]
+        return [e.lower() for e in out]
+
+
+def _span(rest: str, words: list[str]) -> int:
+    """Characters of ``rest`` covered by its first ``words``."""
+    position = 0
+    for word in words:
+        position = rest.index(word, position) + len(word)
+    return position
+
+
+def _tidy(text: str) -> str:
+    text = text.replace(" ,", ",").strip()
+    text = text[:1].upper() + text[1:]
+    return text if text.endswith(".") else text + "."
+
+
+def _position(error: UnexpectedInput, text: str) -> int:
+    pos = getattr(error, "pos_in_stream", None)
+    token = getattr(error, "token", None)
+    if token is not None and getattr(token, "start_pos", None) is not None:
+        pos = token.start_pos
+        if token.type == "$END":
+            pos = len(text)
+    return len(text) if pos is None else int(pos)
+
+
+@cache
+def parser_for(vocabulary: Vocabulary) -> SentenceParser:
+    """The (cached) parser of a vocabulary."""
+    return SentenceParser(vocabulary)
+
+
+def parse_sentence(text: object, vocabulary: Vocabulary, question: str = "instructions",
+                   number: int | None = None) -> Instruction:
+    """Parse one controlled sentence (see :meth:`SentenceParser.parse`)."""
+    return parser_for(vocabulary).parse(text, question, number)
