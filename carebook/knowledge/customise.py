@@ -61,6 +61,9 @@ class Customisation:
         Words for every action of ``domain``.
     diff
         What changed, with the added nodes of ``graph`` and the lines to show.
+    renamed, reasons, same
+        Actions renamed by the merge; the caregiver's words for when each plug-in joins
+        the plan; re-read sensors and the sensors they repeat (for :func:`plan_diff`).
     """
 
     protocol: str
@@ -75,6 +78,8 @@ class Customisation:
     wording: Wording
     diff: PlanDiff
     renamed: dict[str, str] = field(default_factory=dict)
+    reasons: dict[str, str] = field(default_factory=dict)
+    same: dict[str, str] = field(default_factory=dict)
 
     @property
     def domain_text(self) -> str:
@@ -194,4 +199,4 @@ def customise(protocol: str, answers: Mapping[str, Any] | None = None, *,
     old = baseline_plan(protocol)
     diff = plan_diff(old, graph, domain, wording, reasons, same)
     return Customisation(protocol, complete, tuple(instructions), plugins, domain, problem,
-                         report, graph, old, wording, diff, renamed)
+                         report, graph, old, wording, diff, renamed, reasons, same)

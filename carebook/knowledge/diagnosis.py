@@ -200,7 +200,7 @@ def diagnose(domain: Domain, problem: Problem, graph: PlanGraph, plugins: Sequen
         for action in blocked_actions[:1]:
             objects, facts = _blocked(relaxed, action)
             missing += [m for m in objects + facts if not plugin.missing or not facts]
-            for entry in objects:
+            for entry in objects if not remedies else ():
                 kind = entry.split(" ", 2)[1]
                 remedies.append(f"give the robot a {kind} it can use")
         if not remedies:

@@ -63,7 +63,8 @@ def _parents(graph: PlanGraph) -> dict[str, tuple[PlanNode, bool | None]]:
 
 def plan_diff(old: PlanGraph, new: PlanGraph, domain: Domain, wording: Wording,
               reasons: Mapping[str, str] | None = None,
-              same: Mapping[str, str] | None = None) -> PlanDiff:
+              same: Mapping[str, str] | None = None,
+              old_domain: Domain | None = None) -> PlanDiff:
     """Compare the ``old`` and ``new`` plans.
 
     Parameters
@@ -80,6 +81,8 @@ def plan_diff(old: PlanGraph, new: PlanGraph, domain: Domain, wording: Wording,
     same
         Object -> object it stands for (a sensor read again -> the sensor), so that
         doing the same thing on a re-read sensor is not counted as a step gone.
+    old_domain
+        The domain of ``old``, for wording the steps gone (default ``domain``).
     """
     reasons = reasons or {}
     same = same or {}
@@ -111,5 +114,5 @@ def plan_diff(old: PlanGraph, new: PlanGraph, domain: Domain, wording: Wording,
             lines.append(f"New: first, {sentence}")
     for action in dict.fromkeys(gone):
         node = PlanNode("gone", action)
-        lines.append(f"No longer: {_lower(wording.action(node, domain))}")
+        lines.append(f"No longer: {_lower(wording.action(node, old_domain or domain))}")
     return PlanDiff(tuple(added), tuple(dict.fromkeys(gone)), tuple(lines))

@@ -1,0 +1,249 @@
+"""The versioned protocol store: every customisation is kept, nothing is lost.
+
+Seed 000 lets caregivers change a protocol "at any time"; carebook keeps every change.
+Each saved customisation is a new version folder ``<store>/<protocol>/v0001/`` holding
+the answers, the merged domain and problem, the plan, the diff against the previous
+version and ``meta.json`` (time, role, what it reverts).  A version is written into a
+temporary folder and renamed into place, so a reader never sees half a version and a
+failure leaves nothing behind.  Version 0 is the baseline in ``pddl/``, which is never
+written.  Reverting makes a *new* version with an old one's content.
+
+Time comes from the clock the store is given (DESIGN: no wall time in tested logic);
+the default store folder is the user's data folder (platformdirs).
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+import os
+import re
+import shutil
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+import platformdirs
+import yaml
+
+from carebook.errors import CarebookError
+from carebook.knowledge.access import Role, require
+from carebook.knowledge.customise import Customisation, baseline, baseline_plan, customise
+from carebook.knowledge.diff import plan_diff
+from carebook.knowledge.vocabulary import SLUG
+from carebook.pddl import Domain, parse_domain, write_domain, write_problem
+from carebook.planner import PlanGraph
+from carebook.planner.wording import Wording
+
+Clock = Callable[[], datetime]
+_VERSION = re.compile(r"v(\d{4,})\Z")
+
+
+def default_store() -> Path:
+    """``<user data folder>/carebook/protocols``."""
+    return Path(platformdirs.user_data_dir("carebook", appauthor=False)) / "protocols"
+
+
+def system_clock() -> datetime:
+    """The computer's clock, in UTC -- for people, never for tests."""
+    return datetime.now(UTC)
+
+
+class StoreError(CarebookError):
+    """A version that does not exist, or a store folder carebook cannot use."""
+
+
+@dataclass(frozen=True)
+class Version:
+    """One stored version of a protocol (0 is the baseline)."""
+
+    protocol: str
+    number: int
+    time: str
+    role: str
+    answers: dict[str, Any]
+    changes: tuple[str, ...]
+    reverts: int | None
+    domain_text: str
+    problem_text: str
+    plan: dict
+
+    def graph(self) -> PlanGraph:
+        return PlanGraph.from_json(self.plan)
+
+    def summary(self) -> str:
+        what = (f"revert to version {self.reverts}" if self.reverts is not None
+                else f"{len(self.changes)} change(s)" if self.number else "baseline")
+        return f"v{self.number}  {self.time or '-'}  {self.role or '-'}  {what}"
+
+
+@dataclass(frozen=True)
+class VersionDiff:
+    """Two versions compared: the plan change in plain words and the domain text diff."""
+
+    old: int
+    new: int
+    lines: tuple[str, ...]
+    domain: str
+
+    def text(self) -> str:
+        head = f"v{self.old} -> v{self.new}"
+        body = "\n".join(self.lines) if self.lines else "No change to the plan."
+        return f"{head}\n{body}\n{self.domain}".rstrip() + "\n"
+
+
+class ProtocolStore:
+    """Versions of customised protocols under one folder.
+
+    Parameters
+    ----------
+    root
+        The store folder (default :func:`default_store`).
+    clock
+        Returns the time of a new version (default :func:`system_clock`).
+    """
+
+    def __init__(self, root: str | os.PathLike[str] | None = None,
+                 clock: Clock | None = None) -> None:
+        self.root = Path(root) if root is not None else default_store()
+        self.clock = clock or system_clock
+
+    # -- reading ----------------------------------------------------------------------
+    def _folder(self, protocol: str) -> Path:
+        if not SLUG.match(protocol):
+            raise StoreError(f"{protocol!r} is not a protocol name")
+        return self.root / protocol
+
+    def numbers(self, protocol: str) -> list[int]:
+        folder = self._folder(protocol)
+        if not folder.is_dir():
+            return []
+        return sorted(int(m.group(1)) for p in folder.iterdir()
+                      if p.is_dir() and (m := _VERSION.match(p.name)))
+
+    def _baseline(self, protocol: str) -> Version:
+        domain, problem = baseline(protocol)
+        return Version(protocol, 0, "", "", {}, (), None, write_domain(domain),
+                       write_problem(problem), baseline_plan(protocol).to_json())
+
+    def _read(self, protocol: str, number: int) -> Version:
+        if number == 0:
+            return self._baseline(protocol)
+        folder = self._folder(protocol) / f"v{number:04d}"
+        if not folder.is_dir():
+            have = ", ".join(str(n) for n in [0, *self.numbers(protocol)])
+            raise StoreError(f"{protocol} has no version {number}; versions: {have}")
+        meta = json.loads((folder / "meta.json").read_text(encoding="utf-8"))
+        return Version(protocol, number, meta["time"], meta["role"],
+                       yaml.safe_load((folder / "answers.yaml").read_text("utf-8")) or {},
+                       tuple(meta.get("changes", ())), meta.get("reverts"),
+                       (folder / "domain.pddl").read_text(encoding="utf-8"),
+                       (folder / "problem.pddl").read_text(encoding="utf-8"),
+                       json.loads((folder / "plan.json").read_text(encoding="utf-8")))
+
+    def version(self, protocol: str, number: int, role: Role | str = Role.READ) -> Version:
+        """Version ``number`` of ``protocol`` (0: the baseline)."""
+        require(role, "see")
+        return self._read(protocol, number)
+
+    def current(self, protocol: str, role: Role | str = Role.READ) -> Version:
+        """The newest version (the baseline if nothing was saved)."""
+        require(role, "see")
+        numbers = self.numbers(protocol)
+        return self._read(protocol, numbers[-1] if numbers else 0)
+
+    def history(self, protocol: str, role: Role | str = Role.READ) -> list[Version]:
+        """Every version, the baseline first."""
+        require(role, "see")
+        return [self._read(protocol, n) for n in [0, *self.numbers(protocol)]]
+
+    def diff(self, protocol: str, old: int, new: int, role: Role | str = Role.READ
+             ) -> VersionDiff:
+        """Compare two versions: plan steps added and gone, and the domain text diff."""
+        require(role, "see")
+        a, b = self._read(protocol, old), self._read(protocol, new)
+        domain = "".join(difflib.unified_diff(
+            a.domain_text.splitlines(keepends=True), b.domain_text.splitlines(keepends=True),
+            f"v{old}/domain.pddl", f"v{new}/domain.pddl"))
+        return VersionDiff(old, new, _plan_lines(a, b), domain)
+
+    # -- writing ----------------------------------------------------------------------
+    def save(self, result: Customisation, role: Role | str) -> Version:
+        """Save a customisation as the next version (needs the *write* role)."""
+        checked = require(role, "change")
+        previous = self.current(result.protocol, checked)
+        lines = plan_diff(previous.graph(), result.graph, result.domain, result.wording,
+                          result.reasons, result.same).lines
+        return self._write(result.protocol, checked, result.answers, result.domain_text,
+                           result.problem_text, result.graph.to_json(), lines, None)
+
+    def revert(self, protocol: str, number: int, role: Role | str) -> Version:
+        """Make a new version with the content of version ``number`` (needs *write*)."""
+        checked = require(role, "change")
+        target = self._read(protocol, number)
+        previous = self.current(protocol, checked)
+        lines = _plan_lines(previous, target)
+        return self._write(protocol, checked, target.answers, target.domain_text,
+                           target.problem_text, target.plan, lines, number)
+
+    def _write(self, protocol: str, role: Role, answers: dict, domain: str, problem: str,
+               plan: dict, changes: tuple[str, ...], reverts: int | None) -> Version:
+        folder = self._folder(protocol)
+        folder.mkdir(parents=True, exist_ok=True)
+        number = max(self.numbers(protocol), default=0) + 1
+        time = self.clock().isoformat()
+        meta = {"protocol": protocol, "version": number, "time": time, "role": role.value,
+                "reverts": reverts, "changes": list(changes)}
+        temporary = Path(tempfile.mkdtemp(prefix=f".v{number:04d}.", dir=folder))
+        try:
+            files = {"answers.yaml": yaml.safe_dump(answers, sort_keys=False,
+                                                    allow_unicode=False),
+                     "domain.pddl": domain, "problem.pddl": problem,
+                     "plan.json": json.dumps(plan, indent=2) + "\n",
+                     "diff.json": json.dumps({"lines": list(changes)}, indent=2) + "\n",
+                     "meta.json": json.dumps(meta, indent=2) + "\n"}
+            for name, text in files.items():
+                with open(temporary / name, "w", encoding="utf-8") as handle:
+                    handle.write(text)
+                    handle.flush()
+                    os.fsync(handle.fileno())
+            os.rename(temporary, folder / f"v{number:04d}")  # atomic: all or nothing
+        except BaseException:
+            shutil.rmtree(temporary, ignore_errors=True)
+            raise
+        return self._read(protocol, number)
+
+
+def _plan_lines(old: Version, new: Version) -> tuple[str, ...]:
+    """Plan changes between two stored versions, in plain words.
+
+    The words of a customised version come from customising its stored answers again
+    (deterministic); if that no longer gives the stored domain (the vocabulary changed
+    since), the steps are told from their PDDL names.
+    """
+    words = [_words(old), _words(new)]
+    wording = Wording({**words[0][0].actions, **words[1][0].actions},
+                      {**words[0][0].observations, **words[1][0].observations},
+                      {**words[0][0].objects, **words[1][0].objects})
+    return plan_diff(old.graph(), new.graph(), _domain(new), wording, words[1][1],
+                     {**words[0][2], **words[1][2]}, _domain(old)).lines
+
+
+def _domain(version: Version) -> Domain:
+    return parse_domain(version.domain_text, f"<{version.protocol} v{version.number}>")
+
+
+def _words(version: Version) -> tuple[Wording, dict[str, str], dict[str, str]]:
+    """(wording, reasons, same) of a version, from customising its answers again."""
+    if version.number == 0 or not version.answers:
+        return Wording.load(), {}, {}
+    try:
+        again = customise(version.protocol, version.answers)
+    except CarebookError:
+        return Wording.load(), {}, {}
+    if again.domain_text != version.domain_text:
+        return Wording.load(), {}, {}
+    return again.wording, again.reasons, again.same

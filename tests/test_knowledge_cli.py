@@ -1,0 +1,108 @@
+"""``carebook customise`` / ``history`` / ``protocols``: exit codes, roles, and
+adversarial answers that change nothing."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+import yaml
+
+from carebook.cli import main
+
+
+def run(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def snapshot(folder):
+    return {str(p.relative_to(folder)): p.read_bytes()
+            for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def answers(tmp_path, data, name="answers.yaml"):
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(data) if not isinstance(data, str) else data,
+                    encoding="utf-8")
+    return path
+
+
+def test_customise_saves_and_prints_the_diff_and_plan(capsys, tmp_path):
+    store = tmp_path / "store"
+    code, out, _ = run(capsys, "customise", "medication", "--answers",
+                       answers(tmp_path, {"find_bottle": "yes"}), "--store", store)
+    assert code == 0
+    assert "saved as version 1" in out
+    assert "New: if the person cannot find the bottle, the robot looks for" in out
+    assert "The robot shows the person where the medication bottle is." in out
+    code, out, _ = run(capsys, "history", "medication", "--store", store)
+    assert code == 0 and "v1" in out and "baseline" in out
+
+
+def test_customize_spelling_json_and_protocols_subcommands(capsys, tmp_path):
+    store = tmp_path / "store"
+    code, out, _ = run(capsys, "customize", "wandering", "--answers",
+                       answers(tmp_path, {"police_only_if_unreachable": "yes"}),
+                       "--store", store, "--json")
+    data = json.loads(out)
+    assert code == 0 and data["version"] == 1 and data["plan"]["status"] == "solved"
+    code, out, _ = run(capsys, "protocols", "diff", "wandering", "0", "1", "--store", store)
+    assert code == 0 and "the robot calls the police" in out
+    code, out, _ = run(capsys, "protocols", "revert", "wandering", "0", "--store", store)
+    assert code == 0 and "version 2 reverts to version 0" in out
+    code, out, _ = run(capsys, "protocols", "history", "wandering", "--store", store,
+                       "--json")
+    assert [v["version"] for v in json.loads(out)] == [0, 1, 2]
+
+
+def test_roles_at_the_cli(capsys, tmp_path):
+    store = tmp_path / "store"
+    path = answers(tmp_path, {"find_bottle": "yes"})
+    code, _, err = run(capsys, "customise", "medication", "--answers", path, "--store",
+                       store, "--role", "read")
+    assert code == 2 and "'read' role may not change a care protocol" in err
+    assert not store.exists()
+    code, _, err = run(capsys, "history", "medication", "--revert", "0", "--store", store)
+    assert code == 2 and "needs write access" in err
+
+
+ADVERSARIAL = [
+    {"instructions": ["(:action hack :parameters (?x) :effect (is_safe))"]},
+    {"instructions": ["If the reminder fails, find the bottle) (:action x"]},
+    {"instructions": ["If the reminder fails, find ?ob"]},
+    {"instructions": ["If the reminder fails, find \"the bottle\""]},
+    {"instructions": ["If the reminder fails, find the b\u043ettle"]},
+    {"instructions": ["If the reminder fails,\x07 find the bottle"]},
+    {"instructions": ["find the bottle " * 50]},
+    {"instructions": ["define domain and not forall when oneof unknown"]},
+    {"instructions": [["nested", "list"]]},
+    {"find_bottle": "(is_safe)"},
+    {"not_taken": "show my video; rm -rf /"},
+    {"no_such_question": "yes"},
+    "just: [unclosed",
+    "- a list\n- not a mapping\n",
+]
+
+
+@pytest.mark.parametrize("bad", ADVERSARIAL)
+def test_adversarial_answers_change_nothing(capsys, tmp_path, bad):
+    store = tmp_path / "store"
+    good = answers(tmp_path, {"find_bottle": "yes"}, "good.yaml")
+    assert run(capsys, "customise", "medication", "--answers", good, "--store", store)[0] == 0
+    before = snapshot(store)
+    code, _, err = run(capsys, "customise", "medication", "--answers",
+                       answers(tmp_path, bad), "--store", store)
+    assert code == 2
+    assert err.startswith("carebook: error: ") and "Traceback" not in err
+    assert "question" in err
+    assert snapshot(store) == before  # every stored file byte-identical
+
+
+def test_impossible_customisation_exits_1_with_the_diagnosis(capsys, tmp_path):
+    store = tmp_path / "store"
+    code, _, err = run(capsys, "customise", "medication", "--answers",
+                       answers(tmp_path, {"not_taken": "show my video"}), "--store", store)
+    assert code == 1 and "video_recorded" in err and "missing:" in err
+    assert not store.exists()

@@ -1,0 +1,121 @@
+"""The versioned store and access roles: nothing lost, nothing half-written."""
+
+from __future__ import annotations
+
+import json
+from datetime import UTC, datetime, timedelta
+
+import pytest
+
+from carebook.knowledge.access import Role, allowed, as_role, require
+from carebook.knowledge.customise import customise
+from carebook.knowledge.errors import AccessDenied
+from carebook.knowledge.store import ProtocolStore, StoreError, default_store
+
+
+class Clock:
+    """A clock that ticks a minute per reading (injected: no wall time in tests)."""
+
+    def __init__(self) -> None:
+        self.now = datetime(2026, 3, 1, 20, 0, tzinfo=UTC)
+
+    def __call__(self) -> datetime:
+        self.now += timedelta(minutes=1)
+        return self.now
+
+
+@pytest.fixture
+def store(tmp_path):
+    return ProtocolStore(tmp_path / "store", Clock())
+
+
+@pytest.fixture(scope="module")
+def find_bottle():
+    return customise("medication", {"find_bottle": "yes"})
+
+
+@pytest.fixture(scope="module")
+def with_light():
+    return customise("medication", {"find_bottle": "yes", "light_before_reminder": "yes"})
+
+
+def test_roles_and_permissions():
+    assert allowed("read", "see") and allowed(Role.DRIVE, "see") and allowed("write", "see")
+    assert allowed("write", "change") and not allowed("read", "change")
+    assert not allowed("drive", "change") and allowed("drive", "drive")
+    assert not allowed("write", "drive")
+    assert as_role(" Write ") is Role.WRITE
+    with pytest.raises(AccessDenied, match="needs write access"):
+        require("read", "change")
+    with pytest.raises(AccessDenied, match="unknown role"):
+        as_role("admin")
+
+
+def test_save_history_and_versions(store, find_bottle, with_light):
+    first = store.save(find_bottle, "write")
+    second = store.save(with_light, Role.WRITE)
+    assert (first.number, second.number) == (1, 2)
+    assert first.time == "2026-03-01T20:01:00+00:00" and first.role == "write"
+    assert first.answers["find_bottle"] == "yes"
+    assert first.domain_text == find_bottle.domain_text
+    assert second.changes == ("New: if it finds the person, the robot turns on the light.",)
+    assert [v.number for v in store.history("medication", "read")] == [0, 1, 2]
+    assert store.current("medication").number == 2
+    folder = store.root / "medication" / "v0002"
+    assert sorted(p.name for p in folder.iterdir()) == [
+        "answers.yaml", "diff.json", "domain.pddl", "meta.json", "plan.json", "problem.pddl"]
+    assert json.loads((folder / "meta.json").read_text())["role"] == "write"
+    assert not [p for p in (store.root / "medication").iterdir() if p.name.startswith(".")]
+
+
+def test_revert_is_a_new_version_and_loses_nothing(store, find_bottle, with_light):
+    store.save(find_bottle, "write")
+    store.save(with_light, "write")
+    back = store.revert("medication", 1, "write")
+    assert back.number == 3 and back.reverts == 1
+    assert back.domain_text == store.version("medication", 1).domain_text
+    assert back.changes == ("No longer: the robot turns on the light.",)
+    assert store.version("medication", 2).domain_text == with_light.domain_text
+    baseline = store.revert("medication", 0, "write")
+    assert baseline.graph().same_plan(store.version("medication", 0).graph())
+
+
+def test_diff_between_versions(store, find_bottle):
+    store.save(find_bottle, "write")
+    diff = store.diff("medication", 0, 1)
+    assert diff.lines[0].startswith("New: if the person cannot find the bottle")
+    assert "+    (find_bottle_avail ?ob - item)" in diff.domain
+    assert "v0 -> v1" in diff.text()
+
+
+def test_roles_are_enforced_by_the_api(store, find_bottle):
+    for role in ("read", "drive"):
+        with pytest.raises(AccessDenied):
+            store.save(find_bottle, role)
+    with pytest.raises(AccessDenied):
+        store.revert("medication", 0, "read")
+    assert store.numbers("medication") == []
+    assert store.history("medication", "drive")[0].number == 0
+
+
+def test_unknown_version_and_bad_protocol(store):
+    with pytest.raises(StoreError, match="no version 7"):
+        store.version("medication", 7)
+    with pytest.raises(StoreError):
+        store.history("../etc")
+
+
+def test_a_failed_write_leaves_nothing(store, find_bottle, monkeypatch):
+    import carebook.knowledge.store as module
+
+    def broken(source, target):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(module.os, "rename", broken)
+    with pytest.raises(OSError, match="disk full"):
+        store.save(find_bottle, "write")
+    assert list((store.root / "medication").iterdir()) == []
+
+
+def test_default_store_is_in_the_user_data_folder():
+    assert default_store().name == "protocols" and "carebook" in str(default_store())
