@@ -39,6 +39,7 @@ class CostmapOptions:
     inflation_radius: float = 0.60  # [m] distance at which the soft cost falls to 0
     inflation_weight: float = 1.0  # [-] soft cost added right outside the lethal zone
     max_range: float = 4.0  # [m] laser rays longer than this clear but do not mark
+    static_match: float = 0.10  # [m] hits this close to the static map are the map itself
 
 
 class Costmap:
@@ -67,6 +68,10 @@ class Costmap:
         self.sensed = np.zeros_like(self.static)
         self.origin = (float(origin[0]), float(origin[1]))
         self._static_cost = self._inflate(self.static, soft=True)
+        self._static_distance = (
+            ndimage.distance_transform_edt(~self.static) * self.options.resolution
+            if self.static.any() else np.full(self.static.shape, np.inf)
+        )
         self.cost = self._static_cost.copy()
 
     # -- geometry ----------------------------------------------------------------------
@@ -174,7 +179,8 @@ class Costmap:
         hits
             End point of every ray ``(n, 2)`` in world coordinates.
         hit_mask
-            True for rays that hit something (default: rays shorter than ``max_range``).
+            True for rays that hit something (default: all); only hits nearer than
+            ``max_range`` and farther than ``static_match`` from the static map mark.
 
         Returns
         -------
@@ -185,7 +191,7 @@ class Costmap:
         hits = np.asarray(hits, dtype=float).reshape(-1, 2)
         length = np.linalg.norm(hits - sensor_xy, axis=1)
         if hit_mask is None:
-            hit_mask = length < self.options.max_range
+            hit_mask = np.ones(len(hits), dtype=bool)
         # free space: samples every half cell along each ray, stopping short of the hit
         steps = np.arange(0.0, max(float(length.max(initial=0.0)), 0.0), self.resolution / 2)
         if steps.size:
@@ -195,8 +201,11 @@ class Costmap:
             row, col = self.world_to_cell(along[ahead])
             keep = self.inside(row, col)
             self.sensed[row[keep], col[keep]] = False
-        row, col = self.world_to_cell(hits[np.asarray(hit_mask, dtype=bool)])
+        hit_mask = np.asarray(hit_mask, dtype=bool) & (length < self.options.max_range)
+        row, col = self.world_to_cell(hits[hit_mask])
         keep = self.inside(row, col)
-        self.sensed[row[keep], col[keep]] = True
+        row, col = row[keep], col[keep]
+        new = self._static_distance[row, col] > self.options.static_match  # not a wall again
+        self.sensed[row[new], col[new]] = True
         self.sensed &= ~self.static
         return self._refresh()

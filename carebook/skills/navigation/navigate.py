@@ -1,0 +1,423 @@
+"""The navigate skill: D* Lite + DWA driving the robot in the simulated home (seed 001 §4.1).
+
+:class:`Navigator` wraps one :class:`carebook.home.Home`.  Its cost map is the home's
+top-down occupancy grid inflated by the robot's footprint (:func:`home_costmap`).  A
+navigation
+
+1. chooses the parking pose for the task (:mod:`~.parking`) — next to the person, in
+   front of a table or shelf, or at the charging station — trying candidates closest
+   first until one has a path;
+2. plans with D* Lite on the static map (no path: ``goal_unreachable``);
+3. every ``control_period`` of *simulated* time runs one DWA update towards a local goal
+   a little way along the path, and every ``replan_period`` (5 Hz, §4.1.2) folds the
+   laser scan into the cost map and repairs the D* Lite plan from the robot's cell; an
+   empty ``V_safe`` stops the robot and forces a replan, and a path that stays cut (a
+   person in the only doorway) for ``blocked_patience`` ends in ``blocked``;
+4. turns in place to the parking heading and checks, against the simulation's ground
+   truth, that the robot really stands where it meant to (``localisation_error``: the
+   seed's four failures from a wrong parking orientation).
+
+Localisation error is injectable (:class:`LocalisationError`): the robot then believes
+it stands ``lateral`` metres beside and ``rotational`` radians off its true pose — drawn
+once per navigation from the seed's ±5 cm / ±2°.  The two-step strategies of §4.1.1
+(grasp, release) are :meth:`Navigator.approach_for_grasp` and
+:meth:`Navigator.approach_for_release`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from scipy import ndimage
+
+from carebook.skills.navigation import dwa
+from carebook.skills.navigation.costmap import Costmap, CostmapOptions
+from carebook.skills.navigation.dstar_lite import DStarLite
+from carebook.skills.navigation.grid_graph import GridGraph
+from carebook.skills.navigation.parking import (
+    ParkingOptions,
+    ParkingResult,
+    ParkingTarget,
+    ParkingTask,
+    largest_clear_spot,
+    select_parking,
+)
+
+ARM_LINKS = ("turntable", "arm_link_2", "arm_link_3", "arm_link_4", "arm_link_6", "hand",
+             "finger_a_tip", "finger_b_tip", "finger_c_tip")
+BASE_RADIUS = 0.27  # [m] the URDF base cylinder
+
+
+@dataclass(frozen=True)
+class LocalisationError:
+    """Bounds of the pose error the robot does not know about (seed 001 §5: ±5 cm, 2°)."""
+
+    lateral: float = 0.05  # [m] sideways offset of the believed pose, drawn in ±lateral
+    rotational: float = math.radians(2.0)  # [rad] heading offset, drawn in ±rotational
+    seed: int = 0
+
+    def draw(self, index: int) -> tuple[float, float]:
+        """The ``(lateral, rotational)`` offset of navigation number ``index``."""
+        rng = np.random.default_rng([self.seed, index])
+        return (float(rng.uniform(-self.lateral, self.lateral)),
+                float(rng.uniform(-self.rotational, self.rotational)))
+
+
+@dataclass(frozen=True)
+class NavigationOptions:
+    """Rates, tolerances and the options of the cost map, DWA and parking."""
+
+    costmap: CostmapOptions = field(default_factory=CostmapOptions)
+    dwa: dwa.DwaOptions = field(default_factory=dwa.DwaOptions)
+    parking: ParkingOptions = field(default_factory=ParkingOptions)
+    control_period: float = 0.1  # [s] simulated time per DWA update
+    replan_period: float = 0.2  # [s] global replanning at 5 Hz (§4.1.2)
+    lookahead: float = 0.6  # [m] local goal distance along the global path
+    approach_distance: float = 0.12  # [m] DWA hands over to the final approach here
+    goal_tolerance: float = 0.01  # [m] believed distance at which the approach ends
+    heading_tolerance: float = math.radians(1.0)  # [rad] final turn in place
+    slow_down: float = 0.8  # [1/s] speed limit = slow_down · distance near the goal
+    parking_accuracy: float = 0.10  # [m] true position error allowed at the end
+    parking_yaw_accuracy: float = math.radians(4.0)  # [rad] true heading error allowed
+    grasp_accuracy: float = 0.04  # [m] the pill box needs cm accuracy (§5)
+    grasp_yaw_accuracy: float = math.radians(1.5)  # [rad]
+    blocked_patience: float = 8.0  # [s] how long to wait for a cut path to reopen
+    timeout: float = 120.0  # [s] simulated time per navigation
+    candidates_tried: int = 6  # [-] parking candidates checked for a path
+    localisation_error: LocalisationError | None = None
+
+
+@dataclass(frozen=True)
+class NavigationOutcome:
+    """What a navigation did; ``reason`` is ``succeeded``, ``blocked``,
+    ``goal_unreachable`` or ``localisation_error``."""
+
+    reason: str
+    goal: np.ndarray  # (3,) parking pose aimed at [m, m, rad]
+    final_pose: np.ndarray  # (3,) true pose at the end
+    believed_pose: np.ndarray  # (3,) where the robot thinks it is
+    duration: float  # [s] simulated
+    travelled: float  # [m]
+    replans: int
+    stops: int  # StopAndReplan events (V_safe empty)
+    trajectory: np.ndarray  # (n, 3) true poses, one per control period
+    path: np.ndarray  # (m, 2) the last global path [m]
+    detail: str = ""
+    parking: ParkingResult | None = None
+
+    @property
+    def succeeded(self) -> bool:
+        return self.reason == "succeeded"
+
+
+def home_costmap(home: object, options: CostmapOptions | None = None) -> Costmap:
+    """The cost map of a :class:`carebook.home.Home` from its top-down occupancy grid."""
+    options = options or CostmapOptions()
+    grid = home.occupancy_grid(resolution=options.resolution)
+    return Costmap(grid.grid, grid.origin, options)
+
+
+def robot_footprint(robot: object) -> np.ndarray:
+    """The robot's convex floor polygon in its own frame: base and current arm pose."""
+    k = np.arange(12)
+    base = BASE_RADIUS / math.cos(math.pi / 12) * np.c_[np.cos(k * math.pi / 6),
+                                                       np.sin(k * math.pi / 6)]
+    x, y, yaw = robot.base_pose()
+    links = np.array([robot.link_pose(name)[0][:2] for name in ARM_LINKS])
+    local = dwa.to_robot_frame(np.array([x, y, yaw]), links)
+    ring = 0.05 * np.c_[np.cos(k[::3] * math.pi / 6), np.sin(k[::3] * math.pi / 6)]
+    arm = (local[:, None, :] + ring[None, :, :]).reshape(-1, 2)
+    return dwa.robot_polygon(base, arm)
+
+
+class Navigator:
+    """The navigate skill on one home (see the module docstring).
+
+    Parameters
+    ----------
+    home
+        A :class:`carebook.home.Home`; the navigator drives ``home.robot`` and advances
+        ``home``'s clock.
+    options
+        Rates, tolerances, sub-options and the injected localisation error.
+    """
+
+    def __init__(self, home: object, options: NavigationOptions | None = None) -> None:
+        self.home = home
+        self.options = options or NavigationOptions()
+        self.costmap = home_costmap(home, self.options.costmap)
+        self.graph = GridGraph(self.costmap.cost, self.costmap.resolution)
+        free = np.isfinite(self.costmap.cost)
+        _, self._nearest_free = ndimage.distance_transform_edt(~free, return_indices=True)
+        self._static_points = self.costmap.obstacle_points(sensed=False)
+        self._count = 0  # navigations so far (indexes the localisation error draws)
+        self._bias = (0.0, 0.0)
+
+    # -- targets -------------------------------------------------------------------------
+
+    def go_to_person(self) -> NavigationOutcome:
+        """Park outside the person's personal space, in front of them, facing them."""
+        person = self.home.person
+        x, y = (float(v) for v in person.position[:2])
+        target = ParkingTarget(x, y, float(person.yaw), ParkingTask.PERSON,
+                               self.options.parking.facing_sector, radius=0.3)
+        return self.approach(target)
+
+    def _person_outline(self) -> np.ndarray:
+        """Points on a 0.25 m circle around the person (their pose P_h is known, §3.3)."""
+        x, y = (float(v) for v in self.home.person.position[:2])
+        k = np.arange(16) * math.pi / 8
+        return np.c_[x + 0.25 * np.cos(k), y + 0.25 * np.sin(k)]
+
+    def go_to_furniture(self, name: str, task: ParkingTask = ParkingTask.SURFACE
+                        ) -> NavigationOutcome:
+        """Park in front of a table, shelf or counter (within the detection range)."""
+        f = self.home.layout.furniture[name]
+        half = 0.5 * math.hypot(f.size[0], f.size[1])
+        return self.approach(ParkingTarget(f.center[0], f.center[1], f.yaw, task, math.pi,
+                                           radius=half))
+
+    def go_to_charging_station(self) -> NavigationOutcome:
+        """Drive to the charging station pose of the layout."""
+        x, y, yaw = self.home.layout.charging_station
+        return self.navigate_to((x, y, yaw))
+
+    def approach_for_grasp(self, surface: str, obj: str) -> list[NavigationOutcome]:
+        """Two-step grasp parking (§4.1.1): in front of the surface, then within reach
+        of the object once it is seen (its simulated position stands in for detection)."""
+        first = self.go_to_furniture(surface, ParkingTask.SURFACE)
+        if not first.succeeded:
+            return [first]
+        x, y = (float(v) for v in self.home.object_position(obj)[:2])
+        target = ParkingTarget(x, y, 0.0, ParkingTask.GRASP, math.pi,
+                               radius=self._surface_reach(surface, x, y))
+        return [first, self.approach(target, accuracy=(self.options.grasp_accuracy,
+                                                       self.options.grasp_yaw_accuracy))]
+
+    def approach_for_release(self, surface: str) -> list[NavigationOutcome]:
+        """Two-step release parking (§4.1.1): in front of the surface, then within reach
+        of the centre of its largest clear part."""
+        first = self.go_to_furniture(surface, ParkingTask.SURFACE)
+        if not first.succeeded:
+            return [first]
+        outline = np.array(self.home.layout.furniture[surface].footprint())
+        names = self.home.semantic_map.objects_on(surface)
+        objects = np.array([self.home.object_position(n)[:2] for n in names]).reshape(-1, 2)
+        x, y = largest_clear_spot(outline, objects)
+        target = ParkingTarget(float(x), float(y), 0.0, ParkingTask.RELEASE, math.pi,
+                               radius=self._surface_reach(surface, x, y))
+        return [first, self.approach(target, accuracy=(self.options.grasp_accuracy,
+                                                       self.options.grasp_yaw_accuracy))]
+
+    def _surface_reach(self, surface: str, x: float, y: float) -> float:
+        """Distance from an object to the far edge of the surface it stands on: the
+        surface below the object does not hide it from the camera above."""
+        corners = np.array(self.home.layout.furniture[surface].footprint())
+        return float(np.max(np.hypot(corners[:, 0] - x, corners[:, 1] - y))) + 0.05
+
+    def approach(self, target: ParkingTarget, extra_obstacles: np.ndarray | None = None,
+                 accuracy: tuple[float, float] | None = None) -> NavigationOutcome:
+        """Select the parking pose for ``target`` and drive there; when the way to a
+        candidate is unreachable or stays cut, try the next closest one."""
+        obstacles = np.vstack([self._static_points, self._person_outline()])
+        if extra_obstacles is not None:
+            obstacles = np.vstack([obstacles, extra_obstacles])
+        robot_xy = np.array(self.home.robot.base_pose()[:2])
+        result = select_parking(target, robot_xy, obstacles, self.options.parking,
+                                is_free=self.costmap.is_free)
+        tried = result.ranked[: self.options.candidates_tried]
+        if not tried:
+            return self._outcome("goal_unreachable", np.r_[target.x, target.y, target.theta],
+                                 detail="no parking pose fits", parking=result)
+        outcome = None
+        for pose in tried:  # closest first; the next one if no path leads there
+            outcome = self.navigate_to(pose.pose, accuracy=accuracy)
+            if outcome.reason not in {"goal_unreachable", "blocked"}:
+                break
+        return replace(outcome, parking=result)
+
+    # -- driving -------------------------------------------------------------------------
+
+    def navigate_to(self, goal: tuple[float, float, float] | np.ndarray,
+                    accuracy: tuple[float, float] | None = None) -> NavigationOutcome:
+        """Drive to ``goal = (x, y, yaw)`` with D* Lite replanning and DWA in between."""
+        o, home = self.options, self.home
+        goal = np.asarray(goal, dtype=float)
+        accuracy = accuracy or (o.parking_accuracy, o.parking_yaw_accuracy)
+        self._bias = (o.localisation_error.draw(self._count)
+                      if o.localisation_error else (0.0, 0.0))
+        self._count += 1
+        self.graph.set_costs(*self.costmap.clear_sensed())  # forget old sightings
+        if not self.costmap.is_free(goal[:2]):
+            return self._outcome("goal_unreachable", goal, detail="goal is in an obstacle")
+        planner = DStarLite(self.graph, self._start_cell(), self.costmap.cell_id(goal[:2]))
+        path = planner.plan()
+        if path is None:
+            return self._outcome("goal_unreachable", goal, detail="no path in the static map")
+        t0, travelled, replans, stops = home.clock.now, 0.0, 1, 0
+        cut_since: float | None = None
+        waypoints = self._waypoints(path.cells)
+        trajectory = [np.array(home.robot.base_pose())]
+        velocity, next_replan = (0.0, 0.0), t0 + o.replan_period
+        polygon = robot_footprint(home.robot)
+        while True:
+            now = home.clock.now
+            if now - t0 > o.timeout:
+                return self._end("blocked", goal, t0, travelled, replans, stops, trajectory,
+                                 waypoints, accuracy, "timeout")
+            believed = self.believed_pose()
+            scan = home.robot.laser_scan(now)
+            hits = scan.points(tuple(believed))
+            if now >= next_replan or (velocity == (0.0, 0.0) and stops):
+                next_replan = now + o.replan_period
+                replans += 1
+                self._sense(planner, believed, scan)
+                planner.move_to(self._start_cell())
+                path = planner.plan()
+                if path is None:
+                    cut_since = now if cut_since is None else cut_since
+                    if now - cut_since > o.blocked_patience:
+                        return self._end("blocked", goal, t0, travelled, replans, stops,
+                                         trajectory, waypoints, accuracy, "path cut")
+                else:
+                    cut_since, waypoints = None, self._waypoints(path.cells)
+            remaining = float(np.hypot(*(goal[:2] - believed[:2])))
+            if remaining < o.approach_distance:
+                break
+            if cut_since is not None:
+                command = None
+            else:
+                limit = max(0.05, min(o.dwa.max_speed, o.slow_down * remaining))
+                step = dwa.evaluate(believed, velocity, self._local_goal(waypoints, believed),
+                                    hits, polygon, replace(o.dwa, max_speed=limit))
+                command = step.command
+            if command is None:
+                stops += cut_since is None
+                home.robot.stop()
+                velocity = (0.0, 0.0)
+            else:
+                home.robot.drive(*command)
+                velocity = command
+            before = np.array(home.robot.base_pose())
+            self._advance(o.control_period)
+            trajectory.append(np.array(home.robot.base_pose()))
+            travelled += float(np.hypot(*(trajectory[-1][:2] - before[:2])))
+        travelled += self._final_approach(goal[:2], polygon)
+        self._turn_to(goal[2])
+        trajectory.append(np.array(home.robot.base_pose()))
+        return self._end("succeeded", goal, t0, travelled, replans, stops, trajectory,
+                         waypoints, accuracy)
+
+    def believed_pose(self) -> np.ndarray:
+        """The robot's own pose estimate: the true pose shifted by the localisation error."""
+        x, y, yaw = self.home.robot.base_pose()
+        lateral, rotational = self._bias
+        return np.array([x - lateral * math.sin(yaw), y + lateral * math.cos(yaw),
+                         math.atan2(math.sin(yaw + rotational), math.cos(yaw + rotational))])
+
+    def _sense(self, planner: DStarLite, believed: np.ndarray, scan: object) -> None:
+        """Fold a laser scan into the cost map and hand the changed cells to D* Lite."""
+        angles = scan.angles + believed[2]
+        ends = believed[:2] + scan.ranges[:, None] * np.c_[np.cos(angles), np.sin(angles)]
+        cells, costs = self.costmap.update_from_scan(believed[:2], ends, scan.hits >= 0)
+        planner.update_costs(cells, costs)
+
+    def _start_cell(self) -> int:
+        """The robot's cell, or the nearest free one if it stands in an inflated zone."""
+        row, col = self.costmap.world_to_cell(self.believed_pose()[:2])
+        rows, cols = self.costmap.shape
+        row, col = int(np.clip(row, 0, rows - 1)), int(np.clip(col, 0, cols - 1))
+        if not np.isfinite(self.costmap.cost[row, col]):  # e.g. next to the person
+            r0, c0 = max(row - 12, 0), max(col - 12, 0)
+            window = np.isfinite(self.costmap.cost[r0 : row + 13, c0 : col + 13])
+            if window.any():
+                free_r, free_c = np.nonzero(window)
+                k = int(np.argmin((free_r + r0 - row) ** 2 + (free_c + c0 - col) ** 2))
+                return int(free_r[k] + r0) * cols + int(free_c[k] + c0)
+            row, col = self._nearest_free[0][row, col], self._nearest_free[1][row, col]
+        return int(row) * cols + int(col)
+
+    def _waypoints(self, cells: list[int]) -> np.ndarray:
+        return self.costmap.cell_to_world(*np.divmod(np.asarray(cells), self.costmap.shape[1]))
+
+    def _local_goal(self, waypoints: np.ndarray, believed: np.ndarray) -> np.ndarray:
+        """The path point ``lookahead`` metres past the one nearest the robot."""
+        nearest = int(np.argmin(np.hypot(*(waypoints - believed[:2]).T)))
+        steps = np.r_[0.0, np.cumsum(np.hypot(*np.diff(waypoints[nearest:], axis=0).T))]
+        ahead = int(np.searchsorted(steps, self.options.lookahead))
+        return waypoints[min(nearest + ahead, len(waypoints) - 1)]
+
+    def _final_approach(self, xy: np.ndarray, polygon: np.ndarray) -> float:
+        """Turn towards the last few centimetres and drive them straight (a differential
+        drive cannot converge on a point with DWA arcs alone); returns the distance."""
+        o, travelled = self.options, 0.0
+        for _ in range(8):
+            believed = self.believed_pose()
+            gap = xy - believed[:2]
+            remaining = float(np.hypot(*gap))
+            if remaining < o.goal_tolerance:
+                break
+            bearing = math.atan2(gap[1], gap[0])
+            error = math.atan2(math.sin(bearing - believed[2]), math.cos(bearing - believed[2]))
+            if abs(error) > math.radians(5.0):
+                if remaining < 2 * o.goal_tolerance:
+                    break  # not worth a spin for a few millimetres
+                self._turn_to(bearing)
+                continue
+            hits = self.home.robot.laser_scan(self.home.clock.now).points(tuple(believed))
+            local = dwa.to_robot_frame(believed, hits)
+            speed = min(o.dwa.max_speed, remaining * math.cos(error) / o.control_period)
+            ttc = dwa.time_to_collision(polygon, local, np.array([speed]), np.zeros(1))[0]
+            if ttc * speed < remaining:
+                break  # something stands in the last few centimetres
+            before = np.array(self.home.robot.base_pose())
+            self.home.robot.drive(speed, 0.0)
+            self._advance(o.control_period)
+            self.home.robot.stop()
+            travelled += float(np.hypot(*(np.array(self.home.robot.base_pose())[:2] - before[:2])))
+        return travelled
+
+    def _turn_to(self, yaw: float) -> None:
+        o = self.options
+        for _ in range(int(2 * math.pi / (o.dwa.max_yaw_rate * o.control_period)) + 20):
+            error = math.atan2(math.sin(yaw - self.believed_pose()[2]),
+                               math.cos(yaw - self.believed_pose()[2]))
+            if abs(error) < o.heading_tolerance:
+                break
+            rate = float(np.clip(2.0 * error, -o.dwa.max_yaw_rate, o.dwa.max_yaw_rate))
+            if abs(rate) < 0.1:
+                rate = math.copysign(0.1, error)
+            most = abs(error) / o.control_period  # do not overshoot in one period
+            rate = float(np.clip(rate, -most, most))
+            self.home.robot.drive(0.0, rate)
+            self._advance(o.control_period)
+        self.home.robot.stop()
+
+    def _advance(self, seconds: float) -> None:
+        dt = self.home.options.dt
+        for _ in range(max(1, round(seconds / dt))):
+            self.home.step(dt)
+
+    def _end(self, reason: str, goal: np.ndarray, t0: float, travelled: float, replans: int,
+             stops: int, trajectory: list, waypoints: np.ndarray,
+             accuracy: tuple[float, float], detail: str = "") -> NavigationOutcome:
+        self.home.robot.stop()
+        true = np.array(self.home.robot.base_pose())
+        if reason == "succeeded":
+            off = float(np.hypot(*(true[:2] - goal[:2])))
+            turn = abs(math.atan2(math.sin(true[2] - goal[2]), math.cos(true[2] - goal[2])))
+            if off > accuracy[0] or turn > accuracy[1]:
+                reason = "localisation_error"
+                detail = f"parked {off * 100:.1f} cm and {math.degrees(turn):.1f}° off"
+        return NavigationOutcome(reason, goal, true, self.believed_pose(),
+                                 self.home.clock.now - t0, travelled, replans, stops,
+                                 np.array(trajectory), waypoints, detail)
+
+    def _outcome(self, reason: str, goal: np.ndarray, detail: str = "",
+                 parking: ParkingResult | None = None) -> NavigationOutcome:
+        pose = np.array(self.home.robot.base_pose())
+        return NavigationOutcome(reason, np.asarray(goal, dtype=float), pose,
+                                 self.believed_pose(), 0.0, 0.0, 0, 0, pose[None, :],
+                                 np.zeros((0, 2)), detail, parking)

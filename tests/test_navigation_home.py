@@ -1,0 +1,123 @@
+"""The navigate skill in the pybullet home (seed 001 §4.1): parking, replanning, outcomes."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from carebook.home import Home
+from carebook.skills.navigation.navigate import (
+    LocalisationError,
+    NavigationOptions,
+    Navigator,
+    robot_footprint,
+)
+from carebook.skills.navigation.parking import ParkingOptions
+
+
+def add_box(home: Home, x: float, y: float, half: tuple[float, float]) -> int:
+    """A new obstacle the robot's map does not know (a moved chair, a closed door)."""
+    shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[*half, 0.5],
+                                    physicsClientId=home.client)
+    return pb.createMultiBody(0, shape, -1, [x, y, 0.5], physicsClientId=home.client)
+
+
+def clearance(navigator: Navigator, trajectory: np.ndarray) -> float:
+    """Smallest distance from the trajectory to the static map's occupied cells."""
+    points = navigator.costmap.obstacle_points(sensed=False)
+    return float(min(np.min(np.hypot(*(points - p[:2]).T)) for p in trajectory))
+
+
+@pytest.fixture
+def home():
+    with Home("default", seed=1) as h:
+        yield h
+
+
+def test_drives_to_the_kitchen_table_and_parks_within_detection_range(home):
+    navigator = Navigator(home)
+    outcome = navigator.go_to_furniture("kitchen_table")
+    assert outcome.succeeded, outcome.detail
+    table = np.array(home.layout.furniture["kitchen_table"].center)
+    x, y, yaw = outcome.final_pose
+    assert np.hypot(x - table[0], y - table[1]) <= ParkingOptions().detection_range + 0.02
+    facing = math.atan2(table[1] - y, table[0] - x)
+    assert abs(math.atan2(math.sin(yaw - facing), math.cos(yaw - facing))) < math.radians(3)
+    assert clearance(navigator, outcome.trajectory) > 0.27  # the base never touched a wall
+    # one pose per 0.1 s control period while driving; a global replan every 0.2 s
+    assert outcome.replans >= (len(outcome.trajectory) - 2) / 2
+
+
+def test_parks_in_front_of_the_person_outside_personal_space(home):
+    outcome = Navigator(home).go_to_person()
+    assert outcome.succeeded, outcome.detail
+    person = np.array(home.person.position[:2])
+    offset = outcome.final_pose[:2] - person
+    assert np.hypot(*offset) > 1.2
+    in_front = math.atan2(offset[1], offset[0]) - home.person.yaw
+    assert abs(math.atan2(math.sin(in_front), math.cos(in_front))) <= math.radians(61)
+
+
+def test_goal_inside_furniture_is_unreachable(home):
+    outcome = Navigator(home).navigate_to((5.0, 1.6, 0.0))  # the kitchen table's centre
+    assert outcome.reason == "goal_unreachable"
+
+
+def test_replans_around_a_blocked_door_it_only_sees_on_the_way(home):
+    navigator = Navigator(home)
+    goal = (1.5, 2.5, 0.0)  # the hall, from the charging station in the living room
+    add_box(home, 3.0, 6.0, (0.3, 0.6))  # blocks the living room - bedroom doorway
+    kitchen_door = add_box(home, 5.0, 3.5, (0.6, 0.3))  # and the kitchen - living room one
+    outcome = navigator.navigate_to(goal)
+    assert outcome.reason == "blocked"  # ... so the hall cannot be reached at all
+    assert outcome.replans > 1
+    # the kitchen door opens again; a new navigation forgets the old sightings
+    pb.removeBody(kitchen_door, physicsClientId=home.client)
+    home.robot.set_base_pose(*home.layout.charging_station)
+    outcome = navigator.navigate_to(goal)
+    assert outcome.succeeded, outcome.detail
+    assert outcome.trajectory[:, 1].min() < 3.5  # it went through the kitchen door
+    assert np.hypot(*(outcome.final_pose[:2] - goal[:2])) < 0.05
+
+
+def test_boxed_in_robot_reports_blocked(home):
+    x, y, _ = home.robot.base_pose()
+    for dx, dy, half in ((0.6, 0, (0.05, 0.7)), (-0.6, 0, (0.05, 0.7)),
+                         (0, 0.6, (0.7, 0.05)), (0, -0.6, (0.7, 0.05))):
+        add_box(home, x + dx, y + dy, half)
+    options = NavigationOptions(blocked_patience=2.0)
+    outcome = Navigator(home, options).go_to_furniture("kitchen_table")
+    assert outcome.reason == "blocked"
+    assert outcome.travelled < 0.3
+
+
+def test_injected_localisation_error_shows_as_a_parking_error(home):
+    error = LocalisationError(lateral=0.05, rotational=math.radians(2), seed=7)
+    options = NavigationOptions(localisation_error=error, parking_accuracy=0.02)
+    navigator = Navigator(home, options)
+    outcome = navigator.navigate_to((4.5, 5.0, 0.0))
+    lateral, rotational = error.draw(0)
+    true_off = np.hypot(*(outcome.final_pose[:2] - outcome.goal[:2]))
+    assert abs(true_off - abs(lateral)) < 0.03  # it parked where it believed the goal was
+    wrong = true_off > 0.02 or abs(rotational) > options.parking_yaw_accuracy
+    assert (outcome.reason == "localisation_error") == wrong
+    assert outcome.reason in {"succeeded", "localisation_error"}
+
+
+def test_footprint_follows_the_arm(home):
+    polygon = robot_footprint(home.robot)
+    assert np.max(np.hypot(*polygon.T)) >= 0.27
+    assert len(polygon) >= 3
+
+
+def test_apartment_two_step_grasp_parking_reaches_the_pill_box():
+    with Home("apartment", seed=2) as home:
+        navigator = Navigator(home)
+        shelf = next(n for n in home.layout.furniture if "shelf" in n)
+        steps = navigator.approach_for_grasp(shelf, "pill_box")
+        assert [s.reason for s in steps] == ["succeeded", "succeeded"]
+        box = home.object_position("pill_box")[:2]
+        assert np.hypot(*(steps[1].final_pose[:2] - box)) <= ParkingOptions().arm_reach + 0.02
