@@ -1,0 +1,225 @@
+"""The caregiver's form: an ipywidgets form generated from a questionnaire.
+
+Seed 000 lets a caregiver "customize a default care-protocol at any time through
+answering a set of simple questions which automatically updates the PDDL file and,
+in-turn, the planner".  :class:`QuestionnaireForm` builds one widget per question kind
+(yes/no: toggle buttons, choice: a drop-down, open: a text area, one sentence per
+line), checks each answer as it is given (the :class:`AnswerError` message shows under
+the question) and on *submit* customises the protocol, saves a version if a store is
+given, and shows the diff, the new plan and the drawing with the new steps green.
+
+Everything the widgets do goes through a Python API -- :meth:`fill`, :attr:`errors`,
+:meth:`submit`, :meth:`revert` -- so tests drive the form without a browser; the widgets
+are built only when :attr:`widget` is first used.
+"""
+
+from __future__ import annotations
+
+import html
+from typing import Any
+
+from carebook.knowledge.access import Role, require
+from carebook.knowledge.customise import Customisation, customise
+from carebook.knowledge.errors import AnswerError, PlanningFailed
+from carebook.knowledge.questionnaire import Question, load_questionnaire
+from carebook.knowledge.sentences import parse_sentence
+from carebook.knowledge.store import ProtocolStore, Version
+from carebook.knowledge.vocabulary import load_vocabulary
+from carebook.planner import PlannerOptions
+
+
+class QuestionnaireForm:
+    """A caregiver's form for one protocol.
+
+    Parameters
+    ----------
+    protocol
+        ``"medication"`` or ``"wandering"``.
+    store
+        Where submitted customisations are saved (``None``: not saved).
+    role
+        The user's role; submitting with a store needs *write*.
+    options
+        Planner limits.
+    """
+
+    def __init__(self, protocol: str, store: ProtocolStore | None = None,
+                 role: Role | str = Role.WRITE, options: PlannerOptions | None = None
+                 ) -> None:
+        self.protocol = protocol
+        self.questionnaire = load_questionnaire(protocol)
+        self.vocabulary = load_vocabulary(protocol)
+        self.store = store
+        self.role = role
+        self.options = options
+        self.answers: dict[str, Any] = self.questionnaire.defaults()
+        self.errors: dict[str, str] = {}
+        self.result: Customisation | None = None
+        self.failure: str | None = None
+        self.version: Version | None = None
+        self._widgets: dict[str, Any] = {}
+        self._messages: dict[str, Any] = {}
+        self._root: Any = None
+        self._output: Any = None
+        self._status: Any = None
+
+    # -- the Python API -------------------------------------------------------------
+    def fill(self, answers: dict[str, Any] | None = None, **more: Any) -> dict[str, str]:
+        """Give answers (by question id); each is checked at once.
+
+        Returns the messages of the answers that are not accepted (also in
+        :attr:`errors` and under the questions).
+        """
+        for key, value in {**(answers or {}), **more}.items():
+            if key not in self.questionnaire.ids:
+                self.errors[key] = str(AnswerError(key, "there is no such question", None,
+                                                   self.questionnaire.ids))
+                continue
+            self.answers[key] = value
+            self._check(self.questionnaire.question(key))
+            self._show_value(key)
+        return dict(self.errors)
+
+    def _check(self, question: Question) -> None:
+        self.errors.pop(question.id, None)
+        try:
+            value = self.questionnaire.normalise({question.id: self.answers[question.id]})
+            if question.kind == "open":
+                for number, sentence in enumerate(value[question.id], 1):
+                    parse_sentence(sentence, self.vocabulary, question.id, number)
+        except AnswerError as error:
+            self.errors[question.id] = str(error)
+        self._show_message(question.id)
+
+    def submit(self) -> Customisation | None:
+        """Customise the protocol from the answers; returns the result or None.
+
+        With errors in the answers nothing is built; if the customised protocol has no
+        plan, :attr:`failure` holds the diagnosis.  Either way the store is unchanged.
+        """
+        self.failure = None
+        for question in self.questionnaire.questions:
+            self._check(question)
+        if self.errors:
+            self._show_status(f"{len(self.errors)} answer(s) need a change before the "
+                              "robot can use them.")
+            return None
+        if self.store is not None:
+            require(self.role, "change")
+        try:
+            result = customise(self.protocol, self.answers, options=self.options)
+        except PlanningFailed as failure:
+            self.failure = str(failure)
+            self._show_status(self.failure)
+            return None
+        self.result = result
+        self.version = self.store.save(result, self.role) if self.store is not None else None
+        saved = f" Saved as version {self.version.number}." if self.version else ""
+        self._show_status(f"The robot has a new plan.{saved}")
+        self._show_result()
+        return result
+
+    def revert(self, number: int) -> Version:
+        """Go back to a stored version (a new version with its content)."""
+        if self.store is None:
+            raise AnswerError("(form)", "this form has no store to revert in")
+        version = self.store.revert(self.protocol, number, self.role)
+        self.answers = {**self.questionnaire.defaults(), **version.answers}
+        for key in self.answers:
+            self._show_value(key)
+        self.version = version
+        self._show_status(f"Went back to version {number} (saved as version "
+                          f"{version.number}).")
+        return version
+
+    # -- the widgets ----------------------------------------------------------------
+    @property
+    def widget(self) -> Any:
+        """The ipywidgets form (built on first use)."""
+        if self._root is None:
+            self._root = self._build()
+        return self._root
+
+    def _ipython_display_(self) -> None:
+        from IPython.display import display
+
+        display(self.widget)
+
+    def _build(self) -> Any:
+        import ipywidgets as w
+
+        rows = [w.HTML(f"<h3>{html.escape(self.questionnaire.title)}</h3>")]
+        for question in self.questionnaire.questions:
+            label = w.HTML(f"<b>{html.escape(question.text)}</b><br><small>"
+                           f"{html.escape(question.help)}</small>")
+            if question.kind == "yes_no":
+                widget = w.ToggleButtons(options=["no", "yes"], value=str(
+                    self.questionnaire.normalise({question.id: self.answers[question.id]})
+                    [question.id]))
+            elif question.kind == "choice":
+                widget = w.Dropdown(options=list(question.choices),
+                                    value=self.answers[question.id])
+            else:
+                widget = w.Textarea(value="\n".join(self.answers[question.id] or []),
+                                    placeholder="One instruction per line",
+                                    layout=w.Layout(width="95%", height="6em"))
+            message = w.HTML("")
+            widget.observe(self._on_change(question.id), names="value")
+            self._widgets[question.id] = widget
+            self._messages[question.id] = message
+            rows.append(w.VBox([label, widget, message]))
+        button = w.Button(description="Submit", button_style="success")
+        button.on_click(lambda _: self.submit())
+        self._status = w.HTML("")
+        self._output = w.Output()
+        return w.VBox([*rows, button, self._status, self._output])
+
+    def _on_change(self, question_id: str):
+        def changed(change: dict) -> None:
+            value = change["new"]
+            if self.questionnaire.question(question_id).kind == "open":
+                value = [line for line in str(value).splitlines() if line.strip()]
+            self.answers[question_id] = value
+            self._check(self.questionnaire.question(question_id))
+        return changed
+
+    def _show_value(self, question_id: str) -> None:
+        widget = self._widgets.get(question_id)
+        if widget is None:
+            return
+        value = self.answers[question_id]
+        question = self.questionnaire.question(question_id)
+        if question.kind == "open":
+            value = "\n".join(value or []) if isinstance(value, list) else str(value)
+        elif question.kind == "yes_no" and question_id not in self.errors:
+            value = self.questionnaire.normalise({question_id: value})[question_id]
+        if question_id not in self.errors and widget.value != value:
+            widget.value = value
+
+    def _show_message(self, question_id: str) -> None:
+        message = self._messages.get(question_id)
+        if message is not None:
+            text = self.errors.get(question_id, "")
+            message.value = (f"<pre style='color:#b00020;white-space:pre-wrap'>"
+                             f"{html.escape(text)}</pre>" if text else "")
+
+    def _show_status(self, text: str) -> None:
+        if self._status is not None:
+            self._status.value = f"<pre style='white-space:pre-wrap'>{html.escape(text)}</pre>"
+
+    def _show_result(self) -> None:
+        if self._output is None or self.result is None:
+            return
+        import matplotlib.pyplot as plt
+        from IPython.display import display
+
+        from carebook.ui.plan_diff import draw_customisation
+
+        self._output.clear_output()
+        with self._output:
+            print(self.result.diff.text())
+            print()
+            print(self.result.plain())
+            figure = draw_customisation(self.result)
+            display(figure)
+            plt.close(figure)

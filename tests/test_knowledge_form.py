@@ -1,0 +1,95 @@
+"""The caregiver form, driven through its Python API (no browser), and the drawing."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from datetime import UTC, datetime
+
+import pytest
+
+from carebook.knowledge.errors import AccessDenied
+from carebook.knowledge.store import ProtocolStore
+
+pytest.importorskip("ipywidgets")
+pytest.importorskip("matplotlib")
+
+from carebook.ui.plan_diff import draw_customisation, save_customisation_figure
+from carebook.ui.questionnaire_form import QuestionnaireForm
+
+
+@pytest.fixture
+def store(tmp_path):
+    return ProtocolStore(tmp_path, clock=lambda: datetime(2026, 1, 2, 21, 0, tzinfo=UTC))
+
+
+def test_fill_checks_each_answer_inline():
+    form = QuestionnaireForm("medication")
+    errors = form.fill(find_bottle="maybe",
+                       instructions=["Before the remindr, turn on the light"])
+    assert set(errors) == {"find_bottle", "instructions"}
+    assert "answer yes or no" in errors["find_bottle"]
+    assert 'did you mean: "Before the reminder, turn on the light."' in errors["instructions"]
+    assert form.submit() is None and form.result is None
+    form.fill(find_bottle=True, instructions=["Before the reminder, turn on the light."])
+    assert form.errors == {}
+
+
+def test_submit_builds_the_plan_saves_and_reverts(store):
+    form = QuestionnaireForm("medication", store=store)
+    form.fill(find_bottle="yes")
+    result = form.submit()
+    assert result is not None and result.graph.solved
+    assert form.version.number == 1 and form.version.time.startswith("2026-01-02T21:00")
+    assert result.diff.lines[0].startswith("New: if the person cannot find the bottle")
+    back = form.revert(0)
+    assert back.number == 2 and form.answers["find_bottle"] == "no"
+
+
+def test_widgets_are_one_per_question_and_messages_show(store):
+    form = QuestionnaireForm("wandering", store=store)
+    root = form.widget
+    assert len(form._widgets) == len(form.questionnaire.questions)
+    kinds = {q.id: type(form._widgets[q.id]).__name__ for q in form.questionnaire.questions}
+    assert kinds["police_only_if_unreachable"] == "ToggleButtons"
+    assert kinds["after_video"] == "Dropdown" and kinds["instructions"] == "Textarea"
+    form._widgets["instructions"].value = "Call the polise only if the caregiver is not reachable"
+    assert "did you mean" in form._messages["instructions"].value
+    form._widgets["instructions"].value = ""
+    form._widgets["police_only_if_unreachable"].value = "yes"
+    assert form.submit() is not None and "version 1" in form._status.value
+    assert root is form.widget
+
+
+def test_failure_is_shown_and_nothing_saved(store):
+    form = QuestionnaireForm("medication", store=store)
+    form.fill(not_taken="show my video")
+    assert form.submit() is None and "video_recorded" in str(form.failure)
+    assert store.numbers("medication") == []
+
+
+def test_read_role_cannot_submit(store):
+    form = QuestionnaireForm("medication", store=store, role="read")
+    form.fill(find_bottle="yes")
+    with pytest.raises(AccessDenied):
+        form.submit()
+
+
+def test_drawing_highlights_the_added_steps(tmp_path):
+    form = QuestionnaireForm("medication")
+    form.fill(find_bottle="yes")
+    result = form.submit()
+    figure = draw_customisation(result)
+    assert len(figure.axes) == 2
+    path = save_customisation_figure(result, tmp_path / "fig6.svg")
+    assert "#9be39b" in path.read_text(encoding="utf-8")  # the green of added steps
+
+
+def test_knowledge_imports_without_widgets_or_matplotlib():
+    code = ("import sys; import carebook.knowledge.customise, carebook.knowledge.store, "
+            "carebook.knowledge.diagnosis, carebook.commands.customise; "
+            "bad = [m for m in ('ipywidgets', 'matplotlib') if m in sys.modules]; "
+            "print(bad); raise SystemExit(1 if bad else 0)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=False)
+    assert done.returncode == 0, done.stdout + done.stderr
