@@ -17,6 +17,7 @@ import itertools
 from collections.abc import Iterator, Sequence
 
 from carebook.knowledge.errors import PlanningFailed
+from carebook.knowledge.formulas import atoms
 from carebook.knowledge.vocabulary import Vocabulary
 from carebook.knowledge.wildcard import PlugIn
 from carebook.pddl import (
@@ -53,7 +54,7 @@ class _Relaxed:
                 node = parents.get(node, "object")
         self.facts: set[Fact] = set()
         for fact in problem.init:
-            self.facts.update(_init_atoms(fact))
+            self.facts.update(_initatoms(fact))
         self.applicable: set[str] = set()
         self.run()
 
@@ -113,14 +114,14 @@ def _ground(atom: Atom, binding: dict[str, str]) -> Fact:
     return (atom.predicate, *(binding.get(a, a) for a in atom.args))
 
 
-def _init_atoms(fact: Formula) -> Iterator[Fact]:
+def _initatoms(fact: Formula) -> Iterator[Fact]:
     if isinstance(fact, Atom):
         yield (fact.predicate, *fact.args)
     elif isinstance(fact, Unknown):
         yield (fact.atom.predicate, *fact.atom.args)
     elif isinstance(fact, OneOf | Or | And):
         for part in fact.parts:
-            yield from _init_atoms(part)
+            yield from _initatoms(part)
 
 
 def _effect_predicates(action: Action) -> set[str]:
@@ -143,14 +144,6 @@ def _effect_predicates(action: Action) -> set[str]:
     return out
 
 
-def _atoms(formula: Formula | None) -> list[Atom]:
-    if isinstance(formula, Atom):
-        return [formula]
-    if isinstance(formula, And):
-        return [a for p in formula.parts for a in _atoms(p)]
-    return []
-
-
 def _blocked(relaxed: _Relaxed, action: Action) -> tuple[list[str], list[str]]:
     """(missing objects, facts no action achieves) that keep ``action`` from happening."""
     objects = [f"no {p.type} in the protocol (needed by {action.name})"
@@ -158,7 +151,7 @@ def _blocked(relaxed: _Relaxed, action: Action) -> tuple[list[str], list[str]]:
     if objects:
         return objects, []
     facts = []
-    for atom in _atoms(action.precondition):
+    for atom in atoms(action.precondition):
         if any(relaxed.holds(atom, b) for b in relaxed.bindings(action.parameters)):
             continue
         words = " ".join((atom.predicate, *atom.args))
@@ -210,7 +203,7 @@ def diagnose(domain: Domain, problem: Problem, graph: PlanGraph, plugins: Sequen
         return PlanningFailed(f"No plan for the customised {protocol} protocol: the new step "
                               f"'{step}' from \"{sentence}\" can never happen.",
                               missing, remedies)
-    goal_missing = [" ".join((a.predicate, *a.args)) for a in _atoms(problem.goal)
+    goal_missing = [" ".join((a.predicate, *a.args)) for a in atoms(problem.goal)
                     if (a.predicate, *a.args) not in relaxed.facts]
     if goal_missing:
         return PlanningFailed(f"No plan for the customised {protocol} protocol: no action "

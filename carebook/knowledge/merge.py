@@ -24,13 +24,12 @@ import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+from carebook.knowledge.formulas import atoms, extend
 from carebook.knowledge.wildcard import Gate, PlugIn
 from carebook.pddl import (
     Action,
-    And,
     Atom,
     Domain,
-    Formula,
     PddlError,
     Pos,
     Problem,
@@ -158,31 +157,12 @@ def merge_domains(base: Domain, plugin: Domain, name: str | None = None
 
 
 def _with_gate(action: Action, gate: Gate) -> Action:
-    extra: list[Formula] = []
     if gate.watched is None:
-        extra.append(Atom(gate.predicate))
+        extra = [Atom(gate.predicate)]
     else:
-        for atom in _atoms(action.precondition):
-            if atom.predicate == gate.watched:
-                extra.append(Atom(gate.predicate, atom.args))
-    if not extra:
-        return action
-    first = action.precondition
-    parts = [*first.parts] if isinstance(first, And) else [first] if first else []
-    for atom in extra:
-        if atom not in parts:
-            parts.append(atom)
-    return Action(action.name, action.parameters,
-                  parts[0] if len(parts) == 1 else And(tuple(parts)), action.effect,
-                  action.observe, action.pos)
-
-
-def _atoms(formula: Formula | None) -> list[Atom]:
-    if isinstance(formula, Atom):
-        return [formula]
-    if isinstance(formula, And):
-        return [a for part in formula.parts for a in _atoms(part)]
-    return []
+        extra = [Atom(gate.predicate, atom.args) for atom in atoms(action.precondition)
+                 if atom.predicate == gate.watched]
+    return extend(action, conditions=extra) if extra else action
 
 
 def wire(domain: Domain, gates: Sequence[Gate], baseline_actions: Sequence[str]) -> Domain:

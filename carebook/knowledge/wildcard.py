@@ -24,11 +24,10 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from carebook.knowledge.formulas import atoms, extend
 from carebook.knowledge.sentences import Instruction
 from carebook.knowledge.vocabulary import SLUG, Thing, Vocabulary
 from carebook.pddl import (
-    Action,
-    And,
     Atom,
     Domain,
     Forall,
@@ -257,9 +256,9 @@ class _Builder:
             self.say(x, verb, "ob")
         params, attach = self.attach(x)
         for name in entry:
-            actions[name] = _extend(actions[name], params, attach, None)
+            actions[name] = extend(actions[name], params, attach)
         for name, then in finals:
-            actions[name] = _extend(actions[name], (), [], self.then(x, then))
+            actions[name] = extend(actions[name], effects=self.then(x, then))
         domain = Domain(
             f"{self.base.name}_plugin_{x}", (":strips", ":typing", ":conditional-effects"),
             tuple(sorted((t, self.base.type_parent().get(t, "object")) for t in self.types
@@ -290,13 +289,13 @@ class _Builder:
             if first.precondition is None:
                 return (), []
             renamed = {p.name: f"?s_{p.name.lstrip('?')}" for p in first.parameters}
-            atoms = [_rename(a, renamed) for a in _atoms(first.precondition)]
-            used = {arg for a in atoms for arg in a.args}
+            same_moment = [_rename(a, renamed) for a in atoms(first.precondition)]
+            used = {arg for a in same_moment for arg in a.args}
             params = tuple(TypedName(renamed[p.name], p.type) for p in first.parameters
                            if renamed[p.name] in used)
-            for atom in atoms:
+            for atom in same_moment:
                 self.declare(atom.predicate)
-            return params, list(atoms)
+            return params, list(same_moment)
         fact = v.calls[str(ins.contact)] if ins.contact else v.conditions[
             str(ins.condition)].fact
         decl = self.declare(fact.predicate)
@@ -308,7 +307,7 @@ class _Builder:
         self.predicates[gate] = PredicateDecl(gate, variables)
         consumers = tuple(a.name for a in self.base.actions
                           if any(at.predicate == fact.predicate
-                                 for at in _atoms(a.precondition)))
+                                 for at in atoms(a.precondition)))
         self.gates.append(Gate(gate, fact.predicate, tuple(p.type for p in decl.params),
                                fact.args, consumers))
         conditions: list[Formula] = [Atom(fact.predicate, names)]
@@ -365,32 +364,8 @@ class _Builder:
                                          Atom(spec.enable, ("?r",))))]
 
 
-def _atoms(formula: Formula | None) -> list[Atom]:
-    if formula is None:
-        return []
-    if isinstance(formula, Atom):
-        return [formula]
-    if isinstance(formula, And):
-        return [a for part in formula.parts for a in _atoms(part)]
-    return []
-
-
 def _rename(atom: Atom, names: dict[str, str]) -> Atom:
     return Atom(atom.predicate, tuple(names.get(a, a) for a in atom.args))
-
-
-def _conjoin(first: Formula | None, more: list[Formula]) -> Formula | None:
-    parts = ([*first.parts] if isinstance(first, And) else [first] if first else []) + [*more]
-    if not parts:
-        return None
-    return parts[0] if len(parts) == 1 else And(tuple(parts))
-
-
-def _extend(action: Action, params: tuple[TypedName, ...], conditions: list[Formula],
-            effects: list[Formula] | None) -> Action:
-    return Action(action.name, (*action.parameters, *params),
-                  _conjoin(action.precondition, conditions),
-                  _conjoin(action.effect, effects or []), action.observe)
 
 
 def build_plugin(instruction: Instruction, vocabulary: Vocabulary, baseline: Domain,
