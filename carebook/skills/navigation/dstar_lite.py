@@ -197,27 +197,34 @@ class DStarLite:
         if not len(changes):
             return 0
         self._rebase()
-        g, rhs = self.g, self.rhs
-        u = changes.cells
+        g, rhs, queued = self.g, self.rhs, self.queued
+        # a cell cut off from all its neighbours (inside a new obstacle) is consistent at
+        # g = rhs = ∞ at once: nothing reaches it, so its g matters to no one
+        # (their g is reset only after the others' g(v) are read: an rhs that came
+        # through them must still be recognised as lost)
+        isolated = np.isinf(changes.new).all(axis=1) & (changes.cells != self.s_goal)
+        keep = ~isolated
+        u, old, new = changes.cells[keep], changes.old[keep], changes.new[keep]
         v = self.graph.neighbour_ids(u).ravel().tolist()
         g_v = np.fromiter(map(g.__getitem__, v), float, count=len(v)).reshape(-1, 8)
         rhs_u = np.fromiter(map(rhs.__getitem__, u.tolist()), float, count=u.size)
-        dearer, cheaper = changes.new > changes.old, changes.new < changes.old
-        through_new = changes.new + g_v  # c_new(u, v) + g(v)
-        lost_best = np.any(dearer & (changes.old + g_v == rhs_u[:, None]), axis=1)
-        best_cheaper = np.where(cheaper, through_new, INF).min(axis=1)
+        for s in changes.cells[isolated].tolist():
+            g[s] = rhs[s] = INF
+            queued[s] = None
+        through_new = new + g_v  # c_new(u, v) + g(v)
+        lost_best = np.any((new > old) & (old + g_v == rhs_u[:, None]), axis=1)
+        best_cheaper = np.where(new < old, through_new, INF).min(axis=1)
         rhs_new = np.where(lost_best, through_new.min(axis=1), np.minimum(rhs_u, best_cheaper))
         rhs_new[u == self.s_goal] = 0.0
-        # a cell cut off from all its neighbours (inside a new obstacle) is consistent at
-        # g = rhs = ∞ at once: nothing reaches it, so its g matters to no one
-        isolated = np.isinf(changes.new).all(axis=1) & (u != self.s_goal)
-        for s in u[isolated].tolist():
-            g[s] = rhs[s] = INF
-            self.queued[s] = None
-        moved = np.flatnonzero((rhs_new != rhs_u) & ~isolated)
+        moved = np.flatnonzero(rhs_new != rhs_u)
         for s, value in zip(u[moved].tolist(), rhs_new[moved].tolist(), strict=True):
             rhs[s] = value
-            self.update_vertex(s)
+            if g[s] != value:  # UpdateVertex(s), inlined
+                queued[s] = None  # drop the old entry before pushing the fresh key
+                self._insert(s, self.calculate_key(s))
+            else:
+                queued[s] = None
+        dearer, cheaper = changes.new > changes.old, changes.new < changes.old
         return int(np.count_nonzero(dearer | cheaper))
 
     def _rebase(self) -> None:

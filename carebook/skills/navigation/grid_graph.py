@@ -36,6 +36,9 @@ MOVES: tuple[tuple[int, int], ...] = (
 ORTHOGONAL = 1000.0  # [cost units] one cell side
 DIAGONAL = 1414.0  # [cost units] ≈ √2 · ORTHOGONAL, rounded down (keeps h consistent)
 INF = math.inf
+_DR = np.array([dr for dr, _ in MOVES])
+_DC = np.array([dc for _, dc in MOVES])
+_STEP = np.where((_DR != 0) & (_DC != 0), DIAGONAL, ORTHOGONAL)
 
 
 @dataclass(frozen=True)
@@ -117,16 +120,15 @@ class GridGraph:
         return math.isfinite(self.cell_cost(cell))
 
     def _edge_costs(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
-        """Costs of the eight moves out of each ``(rows[i], cols[i])``, shape ``(n, 8)``."""
-        pad, r, c = self._cost, rows + 1, cols + 1
-        here = pad[r, c]
-        out = np.empty((rows.size, len(MOVES)))
-        for k, (dr, dc) in enumerate(MOVES):
-            step = DIAGONAL if dr and dc else ORTHOGONAL
-            out[:, k] = np.rint(step * (here + pad[r + dr, c + dc]) / 2.0)
-            if dr and dc:  # no corner cutting past an obstacle
-                blocked = np.isinf(pad[r + dr, c]) | np.isinf(pad[r, c + dc])
-                out[blocked, k] = INF
+        """Costs of the eight moves out of each ``(rows[i], cols[i])``, shape ``(n, 8)``.
+
+        A move is blocked when its end cell or, for a diagonal, either cell it brushes
+        past is an obstacle (for an orthogonal move those two cells are its own ends).
+        """
+        pad, r, c = self._cost, rows[:, None] + 1, cols[:, None] + 1
+        there = pad[r + _DR, c + _DC]
+        out = np.rint(_STEP * (pad[r, c] + there) / 2.0)
+        out[np.isinf(pad[r + _DR, c]) | np.isinf(pad[r, c + _DC])] = INF
         return out
 
     def set_costs(self, cells: Iterable[int], costs: Iterable[float] | float) -> EdgeChanges:
@@ -151,8 +153,11 @@ class GridGraph:
             return none
         self._cost[r[changed], c[changed]] = new[changed]
         moved = cells[changed]
-        touched = np.unique(np.concatenate([moved, self._neighbours[moved].ravel()]))
-        touched = touched[touched >= 0]
+        around = self._neighbours[moved].ravel()
+        mark = np.zeros(self.size, dtype=bool)
+        mark[moved] = True
+        mark[around[around >= 0]] = True
+        touched = np.flatnonzero(mark)
         fresh = self._edge_costs(self._rows_np[touched], self._cols_np[touched])
         stale = self._edge[touched]
         differs = np.any(fresh != stale, axis=1)
