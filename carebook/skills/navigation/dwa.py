@@ -140,7 +140,8 @@ def time_to_collision(
         return ttc
     if points_in_polygon(points, polygon).any():
         return np.zeros(v.shape)
-    turning = np.abs(w) > 1e-9
+    # an arc of radius > 10 km is a straight line to a tenth of a millimetre here
+    turning = np.abs(w) * 1e4 > np.abs(v)
     if turning.any():
         ttc[turning] = _arc_time_to_collision(polygon, points, v[turning], w[turning])
     straight = ~turning & (np.abs(v) > 1e-9)
@@ -153,10 +154,7 @@ def _arc_time_to_collision(
     polygon: np.ndarray, points: np.ndarray, v: np.ndarray, w: np.ndarray
 ) -> np.ndarray:
     """Arcs about ``c = (0, R)``, ``R = v/ω``: circle of each point ∩ each polygon edge."""
-    # float32 halves the memory traffic of the (pairs × edges) arrays; times stay
-    # accurate to well under a millisecond
-    polygon, points = polygon.astype(np.float32), points.astype(np.float32)
-    radius, w = (v / w).astype(np.float32), w.astype(np.float32)  # (S,)
+    radius = v / w  # (S,)
     a = polygon
     d = np.roll(polygon, -1, axis=0) - a  # edges a + s·d, s ∈ [0, 1]
     dd = np.einsum("ij,ij->i", d, d)  # (E,) |d|²
@@ -182,17 +180,17 @@ def _arc_time_to_collision(
     qxk, qyk = qx[si, pi][:, None], qy[si, pi][:, None]
     turn = -np.sign(w[si])[:, None]  # points turn at −ω in the robot frame
     rate = np.abs(w[si])[:, None]
-    best = np.full(si.shape, np.inf, dtype=np.float32)
+    best = np.full(si.shape, np.inf)
     for sign in (-1.0, 1.0):
         s = (-bk + sign * root) / dd
         valid = hit & (s >= 0.0) & (s <= 1.0)
         x, y = ax + s * d[:, 0], ay[si] + s * d[:, 1]  # intersection relative to c
         beta = np.arctan2(qxk * y - qyk * x, qxk * x + qyk * y)  # angle q → x, CCW
-        t = np.mod(turn * beta, np.float32(TWO_PI)) / rate
+        t = np.mod(turn * beta, TWO_PI) / rate
         best = np.minimum(best, np.where(valid, t, np.inf).min(axis=1))
-    full = np.full(rho2.shape, np.inf, dtype=np.float32)
+    full = np.full(rho2.shape, np.inf)
     full[si, pi] = best
-    return full.min(axis=1).astype(float)
+    return full.min(axis=1)
 
 
 def _line_time_to_collision(polygon: np.ndarray, points: np.ndarray, v: np.ndarray) -> np.ndarray:
