@@ -2,7 +2,9 @@
 
 Both seeds' robots live in real homes with smart-home sensors (seed 000, "Smart Home
 and IoT Devices"; seed 001 §2.2 and §3.1); carebook's live in this one.  Importing this
-package imports pybullet (``import carebook`` alone does not).
+package imports pybullet (``import carebook`` alone does not) — once, without its
+``pybullet build time`` banner, in :mod:`carebook.home.bullet`: code that needs pybullet
+uses ``from carebook.home.bullet import pb``.
 
 Quick tour
 ----------

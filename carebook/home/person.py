@@ -20,9 +20,9 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
-import pybullet as pb
 
 from carebook.home.behaviour import BehaviourProfile, Intention
+from carebook.home.bullet import pb
 
 if TYPE_CHECKING:
     from carebook.home.world import Home

@@ -22,8 +22,8 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import pybullet as pb
 
+from carebook.home.bullet import pb
 from carebook.resources import asset_path
 
 #: The 8-DoF chain from base to hand (seed 001 §2.2): elevation + turntable + 6-DoF arm.

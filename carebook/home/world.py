@@ -21,9 +21,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import pybullet as pb
 
 from carebook.home.behaviour import BehaviourProfile, Intention, make_routine, profile, scenario
+from carebook.home.bullet import pb
 from carebook.home.clock import Clock, Schedule, parse_time
 from carebook.home.grid import OccupancyGrid, occupancy_grid
 from carebook.home.layout import Layout, load_layout
