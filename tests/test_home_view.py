@@ -13,6 +13,7 @@ import umsgpack
 
 from carebook.cli import main
 from carebook.home import Home
+from carebook.home.bullet import pb
 from carebook.ui.meshcat_view import EpisodeRecorder, HomeView
 from carebook.ui.timeline import plot_sensor_timeline, sensor_intervals
 
@@ -62,15 +63,54 @@ def test_episode_is_recorded_as_an_animation(home: Home) -> None:
     assert not any("/wall-" in p for p in paths)  # static bodies are not animated
 
 
+def _latest(commands: list[dict], kind: str, path: str) -> dict:
+    return [c for c in commands if c["type"] == kind and c["path"] == path][-1]
+
+
 @pytest.mark.parametrize("preset", ["top", "overview", "robot_eye"])
 def test_camera_presets(home: Home, preset: str) -> None:
     view = HomeView(home)
-    view.set_camera(preset)
-    props = [c for c in _commands(view.static_html()) if c["type"] == "set_property"
-             and c["path"].startswith("/Cameras/default/rotated")]
-    assert props and props[-1]["property"] == "position"
+    view.set_camera("robot_eye")
+    view.set_camera(preset)  # the latest preset wins
+    commands = _commands(view.static_html())
+    camera = "/Cameras/default/rotated/<object>"
+    props = {c["property"]: c["value"] for c in commands
+             if c["type"] == "set_property" and c["path"] == camera}
+    assert set(props) == {"fov", "position"}
+    # meshcat orbits about the viewer's origin: the scene is shifted to put the target there
+    shift = np.array(_latest(commands, "set_transform", "/meshcat")["matrix"]).reshape(4, 4).T
+    grid = np.array(_latest(commands, "set_transform", "/Grid")["matrix"]).reshape(4, 4).T
+    assert grid == pytest.approx(shift)
+    target = -shift[:3, 3]
+    x, up, z = props["position"]  # y-up camera frame: world (x, y, z) -> (x, z, -y)
+    x0, y0, x1, y1 = home.layout.bounds()
+    if preset == "top":
+        assert target[:2] == pytest.approx(((x0 + x1) / 2, (y0 + y1) / 2))
+        assert up > 5.0 and abs(x) < 0.01 * up and abs(z) < 0.01 * up  # straight down
+    elif preset == "overview":
+        assert target[:2] == pytest.approx(((x0 + x1) / 2, (y0 + y1) / 2))
+        assert up > 3.0 and x < 0 and z > 0  # from above the south-west
+    else:
+        eye = target + np.array([x, -z, up])
+        pos, _ = home.robot.link_pose("rgbd_camera_link")
+        assert np.linalg.norm(eye - pos) < 0.05
+        assert props["fov"] == pytest.approx(home.robot.options.camera_fov)
     with pytest.raises(ValueError, match="unknown camera preset"):
         view.set_camera("ceiling")
+
+
+def test_shapes_sit_where_pybullet_has_them(home: Home) -> None:
+    """Visuals are placed from the link frame: the head box is where its collision is."""
+    view = HomeView(home)
+    robot, head = home.bodies["robot"], home.robot.links["head"]
+    commands = _commands(view.static_html())
+    link = np.array(_latest(commands, "set_transform", f"/meshcat/home/robot/{head}")
+                    ["matrix"]).reshape(4, 4).T
+    local = np.array(_latest(commands, "set_transform", f"/meshcat/home/robot/{head}/shape1")
+                     ["matrix"]).reshape(4, 4).T
+    box = (link @ local)[:3, 3]
+    lo, hi = pb.getAABB(robot, head, physicsClientId=home.client)
+    assert box == pytest.approx((np.array(lo) + np.array(hi)) / 2, abs=1e-3)
 
 
 def test_cli_writes_the_html(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:

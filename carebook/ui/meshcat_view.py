@@ -25,7 +25,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
-import pybullet as pb
 
 with warnings.catch_warnings():  # meshcat imports pyzmq's deprecated eventloop module
     warnings.filterwarnings("ignore", message=r"zmq\.eventloop\.ioloop is deprecated",
@@ -37,11 +36,16 @@ with warnings.catch_warnings():  # meshcat imports pyzmq's deprecated eventloop 
 
 import umsgpack
 
+from carebook.atomic import write_text
+from carebook.home.bullet import pb
+
 if TYPE_CHECKING:
     from carebook.home import Home
 
 STATIC = ("floor", "wall-", "floor-")  # body-name prefixes that never move
 PRESETS = ("top", "overview", "robot_eye")
+VIEWER_FOV = 75.0  # [deg] vertical field of view of meshcat's default camera
+FRAME_MARGIN = 1.15  # room left around the house by the "top" and "overview" presets
 
 
 class StaticWindow:
@@ -53,10 +57,11 @@ class StaticWindow:
     """
 
     def __init__(self) -> None:
-        self.nodes: dict[str, dict[str, object]] = {}
+        self.nodes: dict[str, dict] = {}
         self.animation: bytes | None = None
 
     def send(self, command: object) -> None:
+        """Apply one meshcat command (``SetObject``, ``SetTransform``, ...) to the tree."""
         data = command.lower()
         kind, path = data["type"], data.get("path", "")
         packed = umsgpack.packb(data)
@@ -67,36 +72,51 @@ class StaticWindow:
             for key in [k for k in self.nodes if k == path or k.startswith(path + "/")]:
                 del self.nodes[key]
             return
-        node = self.nodes.setdefault(path, {"object": None, "transform": None, "props": []})
+        node = self.nodes.setdefault(path, {"object": None, "transform": None, "props": {}})
         if kind == "set_object":
-            node["object"], node["props"] = packed, []
+            node["object"], node["props"] = packed, {}
         elif kind == "set_transform":
             node["transform"] = packed
-        elif kind == "set_property":
-            node["props"].append(packed)
+        elif kind == "set_property":  # the latest value of each property
+            node["props"].pop(data["property"], None)
+            node["props"][data["property"]] = packed
 
-    def get_scene(self) -> str:
+    def commands(self) -> list[bytes]:
+        """The packed commands that rebuild the scene, parents before children."""
         commands = []
         for path in sorted(self.nodes, key=lambda p: p.count("/")):
             node = self.nodes[path]
             commands += [node["object"]] if node["object"] else []
-            commands += node["props"]
+            commands += list(node["props"].values())
             commands += [node["transform"]] if node["transform"] else []
         if self.animation is not None:
             commands.append(self.animation)
+        return commands
+
+    def get_scene(self) -> str:
+        """One self-contained HTML page: meshcat's viewer script and the scene.
+
+        The commands are decoded and applied synchronously, in order, while the page
+        loads; the page then logs ``carebook: scene loaded (N commands)`` to the
+        browser console.
+        """
+        commands = self.commands()
         script = Path(importlib.util.find_spec("meshcat").submodule_search_locations[0],
                       "viewer", "dist", "main.min.js").read_text(encoding="utf-8")
-        calls = "\n".join(
-            'fetch("data:application/octet-binary;base64,' + base64.b64encode(c).decode()
-            + '").then(r => r.arrayBuffer())'
-            '.then(b => viewer.handle_command_bytearray(new Uint8Array(b)));'
-            for c in commands)
+        blobs = ",\n".join('"data:application/octet-binary;base64,'
+                            + base64.b64encode(c).decode() + '"' for c in commands)
         return ("<!DOCTYPE html>\n<html><head><meta charset=utf-8><title>carebook home</title>"
                 "<style>body{margin:0}#meshcat-pane{width:100vw;height:100vh;overflow:hidden}"
                 "</style></head><body><div id=\"meshcat-pane\"></div>\n<script>" + script
                 + "</script>\n<script>\nvar viewer = new MeshCat.Viewer("
-                "document.getElementById(\"meshcat-pane\"));\n" + calls
-                + "\n</script></body></html>\n")
+                "document.getElementById(\"meshcat-pane\"));\nvar commands = [\n" + blobs
+                + "];\nfor (const uri of commands) {\n"
+                "  const text = atob(uri.slice(uri.indexOf(\",\") + 1));\n"
+                "  const bytes = new Uint8Array(text.length);\n"
+                "  for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i);\n"
+                "  viewer.handle_command_bytearray(bytes);\n}\n"
+                "console.log(\"carebook: scene loaded (\" + commands.length + \" commands)\");\n"
+                "</script></body></html>\n")
 
     def close(self) -> None:
         self.nodes.clear()
@@ -183,12 +203,22 @@ class HomeView:
                 self.root[path].set_transform(_matrix(*self._frame(body, link)))
 
     def _frame(self, body: int, link: int) -> tuple[tuple, tuple]:
-        """World pose of the frame visual shapes are given in (the link's inertial frame)."""
+        """World pose of the frame visual shapes are given in (the link's URDF frame).
+
+        ``getVisualShapeData`` gives each visual relative to the link frame, not the
+        inertial (centre-of-mass) frame pybullet reports for bases and links; the two
+        differ wherever a URDF ``<inertial>`` has an origin (the robot's base, head,
+        arm links).
+        """
         c = self.home.client
-        if link < 0:
-            return pb.getBasePositionAndOrientation(body, physicsClientId=c)
-        state = pb.getLinkState(body, link, computeForwardKinematics=True, physicsClientId=c)
-        return state[0], state[1]
+        if link >= 0:
+            state = pb.getLinkState(body, link, computeForwardKinematics=True,
+                                    physicsClientId=c)
+            return state[4], state[5]
+        com_pos, com_orn = pb.getBasePositionAndOrientation(body, physicsClientId=c)
+        inertial_pos, inertial_orn = pb.getDynamicsInfo(body, -1, physicsClientId=c)[3:5]
+        return pb.multiplyTransforms(com_pos, com_orn,
+                                     *pb.invertTransform(inertial_pos, inertial_orn))
 
     def moving_paths(self) -> list[tuple[int, int, str]]:
         return [entry for name, links in self._links.items() if not name.startswith(STATIC)
@@ -196,24 +226,61 @@ class HomeView:
 
     # -- camera -------------------------------------------------------------------------
     def set_camera(self, preset: str = "overview") -> None:
-        """Point the viewer's camera: ``"top"``, ``"overview"`` or ``"robot_eye"``."""
-        x0, y0, x1, y1 = self.home.layout.bounds()
-        center = np.array([(x0 + x1) / 2, (y0 + y1) / 2, 0.0])
-        size = max(x1 - x0, y1 - y0)
-        if preset == "top":
-            target, offset = center, np.array([0.0, -0.01, 1.3 * size])
-        elif preset == "overview":
-            target, offset = center, np.array([-0.6 * size, -0.8 * size, 0.8 * size])
-        elif preset == "robot_eye":
-            pos, quat = self.home.robot.link_pose("rgbd_camera_link")
-            rot = np.array(pb.getMatrixFromQuaternion(quat.tolist())).reshape(3, 3)
-            target, offset = pos + 2.0 * rot[:, 0], -2.0 * rot[:, 0]
-        else:
-            raise ValueError(f"unknown camera preset {preset!r}; choose from {PRESETS}")
-        self.vis["/Cameras/default"].set_transform(tf.translation_matrix(target))
+        """Point the viewer's camera: ``"top"``, ``"overview"`` or ``"robot_eye"``.
+
+        Parameters
+        ----------
+        preset
+            ``"top"``: straight down on the whole house, centred, world +y up the
+            screen; ``"overview"``: an oblique view from the south-west that shows the
+            whole house; ``"robot_eye"``: from the robot's RGB-D camera, with its
+            field of view.
+
+        Notes
+        -----
+        meshcat's viewer orbits (``OrbitControls``) about the *world origin* of the
+        three.js scene and turns the camera towards it on every frame, whatever
+        transform ``/Cameras/default`` has.  So instead of moving the camera's frame,
+        the preset shifts the scene (``/meshcat``, the grid and axes with it) so that the
+        point looked at lies at the viewer's origin, and places the camera relative to
+        it.  Bodies keep their world poses below ``/meshcat``; the mouse then orbits
+        about the house (or the robot's point of view).
+        """
+        target, offset, fov = self._camera_preset(preset)
+        shift = tf.translation_matrix(-target)
+        self.vis.set_transform(shift)  # this view's root, "/meshcat"
+        for helper in ("/Grid", "/Axes"):  # the floor grid and the world axes stay put
+            self.vis[helper].set_transform(shift)
+        self.vis["/Cameras/default"].set_transform(np.eye(4))
+        camera = self.vis["/Cameras/default/rotated/<object>"]
+        camera.set_property("fov", float(fov))
         # the camera object lives in a y-up frame: world (x, y, z) -> (x, z, -y)
-        self.vis["/Cameras/default/rotated/<object>"].set_property(
-            "position", [float(offset[0]), float(offset[2]), float(-offset[1])])
+        camera.set_property("position",
+                            [float(offset[0]), float(offset[2]), float(-offset[1])])
+
+    def _camera_preset(self, preset: str) -> tuple[np.ndarray, np.ndarray, float]:
+        """``(target, eye - target, vertical fov [deg])`` of a preset, world frame."""
+        walls = self.home.layout.walls
+        x0, y0, x1, y1 = self.home.layout.bounds(margin=walls.thickness)
+        sx, sy, height = x1 - x0, y1 - y0, walls.height
+        half = np.radians(VIEWER_FOV / 2)
+        if preset == "top":
+            # the wall tops fill ~85 % of the frame's height (a landscape or square pane)
+            distance = height + FRAME_MARGIN * max(sx, sy) / 2 / np.tan(half)
+            target = np.array([(x0 + x1) / 2, (y0 + y1) / 2, 0.0])
+            return target, np.array([0.0, -1e-3 * distance, distance]), VIEWER_FOV
+        if preset == "overview":
+            # the house's bounding sphere fits in the view cone, seen from the south-west
+            target = np.array([(x0 + x1) / 2, (y0 + y1) / 2, height / 2])
+            radius = float(np.linalg.norm([sx, sy, height])) / 2
+            direction = np.array([-0.5, -0.8, 0.9]) / np.linalg.norm([-0.5, -0.8, 0.9])
+            return target, direction * FRAME_MARGIN * radius / np.sin(half), VIEWER_FOV
+        if preset == "robot_eye":
+            pos, quat = self.home.robot.link_pose("rgbd_camera_link")
+            forward = np.array(pb.getMatrixFromQuaternion(quat.tolist())).reshape(3, 3)[:, 0]
+            eye = pos + 0.02 * forward  # just in front of the camera's own housing
+            return eye + 2.0 * forward, -2.0 * forward, self.home.robot.options.camera_fov
+        raise ValueError(f"unknown camera preset {preset!r}; choose from {PRESETS}")
 
     # -- output -------------------------------------------------------------------------
     def static_html(self) -> str:
@@ -222,12 +289,7 @@ class HomeView:
 
     def save_html(self, path: str | Path) -> Path:
         """Write :meth:`static_html` to ``path`` (folders created; written atomically)."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(path.suffix + ".tmp")
-        tmp.write_text(self.static_html(), encoding="utf-8")
-        tmp.replace(path)
-        return path
+        return write_text(path, self.static_html())
 
     def show(self, height: int = 450) -> object:
         """The static scene as an IPython HTML object (an iframe; no server needed)."""
