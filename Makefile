@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.carebook-installed
 
-.PHONY: demo test unit notebooks lint lab clean
+.PHONY: demo test unit browser notebooks lint lab clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -16,8 +16,11 @@ demo: $(STAMP)
 
 test: $(STAMP) lint unit notebooks
 
-unit: $(STAMP)
+unit: $(STAMP) browser
 	$(BIN)/python -m pytest
+
+browser:
+	command -v chromium >/dev/null || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium)
 
 notebooks: $(STAMP)
 	CAREBOOK_TEST=1 $(BIN)/python -m pytest --nbval-lax --nbval-current-env notebooks/
