@@ -3,6 +3,7 @@ PYTHON ?= python3
 VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.carebook-installed
+SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: demo test unit browser notebooks lint lab clean
 
@@ -19,8 +20,10 @@ test: $(STAMP) lint unit notebooks
 unit: $(STAMP) browser
 	$(BIN)/python -m pytest
 
+# headless chromium renders the meshcat HTML export in tests/test_home_browser.py
 browser:
-	command -v chromium >/dev/null || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium)
+	command -v chromium >/dev/null || ($(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium)
 
 notebooks: $(STAMP)
 	CAREBOOK_TEST=1 $(BIN)/python -m pytest --nbval-lax --nbval-current-env notebooks/
