@@ -29,6 +29,12 @@ import numpy as np
 from scipy import ndimage
 
 
+def disc_points(centre: np.ndarray, radius: float, count: int = 16) -> np.ndarray:
+    """``count`` points on a circle: the outline a laser sees of a person or a post."""
+    angles = np.linspace(0.0, 2.0 * np.pi, count, endpoint=False)
+    return np.asarray(centre, dtype=float)[:2] + radius * np.c_[np.cos(angles), np.sin(angles)]
+
+
 @dataclass(frozen=True)
 class CostmapOptions:
     """Parameters of the cost map."""

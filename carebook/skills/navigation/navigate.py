@@ -33,7 +33,7 @@ import numpy as np
 from scipy import ndimage
 
 from carebook.skills.navigation import dwa
-from carebook.skills.navigation.costmap import Costmap, CostmapOptions
+from carebook.skills.navigation.costmap import Costmap, CostmapOptions, disc_points
 from carebook.skills.navigation.dstar_lite import DStarLite
 from carebook.skills.navigation.grid_graph import GridGraph
 from carebook.skills.navigation.parking import (
@@ -119,6 +119,16 @@ def home_costmap(home: object, options: CostmapOptions | None = None) -> Costmap
     return Costmap(grid.grid, grid.origin, options)
 
 
+def doors_crossed(layout: object, path: np.ndarray) -> list[str]:
+    """Names of the layout's doors a world path ``(n, 2)`` passes through, in order."""
+    crossed = []
+    for name, door in layout.doors.items():
+        gap = np.hypot(*(np.asarray(path) - np.asarray(door.at)).T)
+        if gap.min() < door.width / 2:
+            crossed.append((int(np.argmin(gap)), name))
+    return [name for _, name in sorted(crossed)]
+
+
 def robot_footprint(robot: object) -> np.ndarray:
     """The robot's convex floor polygon in its own frame: base and current arm pose."""
     k = np.arange(12)
@@ -168,8 +178,7 @@ class Navigator:
     def _person_outline(self) -> np.ndarray:
         """Points on a 0.25 m circle around the person (their pose P_h is known, §3.3)."""
         x, y = (float(v) for v in self.home.person.position[:2])
-        k = np.arange(16) * math.pi / 8
-        return np.c_[x + 0.25 * np.cos(k), y + 0.25 * np.sin(k)]
+        return disc_points((x, y), 0.25)
 
     def go_to_furniture(self, name: str, task: ParkingTask = ParkingTask.SURFACE
                         ) -> NavigationOutcome:

@@ -1,0 +1,125 @@
+"""Figures for the navigation skills (seed 001 §4.1): cost map, paths, DWA utility, parking.
+
+Plain matplotlib :class:`~matplotlib.figure.Figure` objects (no pyplot state) drawn from
+the skills' own results: a :class:`~carebook.skills.navigation.costmap.Costmap`, cell
+paths, a :class:`~carebook.skills.navigation.dwa.DwaResult`, a
+:class:`~carebook.skills.navigation.parking.ParkingResult`, a
+:class:`~carebook.skills.navigation.navigate.NavigationOutcome`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+
+from carebook.skills.navigation.costmap import Costmap
+from carebook.skills.navigation.dwa import DwaResult
+from carebook.skills.navigation.parking import ParkingResult
+
+
+def _extent(costmap: Costmap) -> tuple[float, float, float, float]:
+    rows, cols = costmap.shape
+    x0, y0 = costmap.origin
+    return (x0, x0 + cols * costmap.resolution, y0, y0 + rows * costmap.resolution)
+
+
+def draw_costmap(ax: Axes, costmap: Costmap) -> None:
+    """Obstacles black, the lethal (inflated) zone grey, the soft cost shaded."""
+    cost = costmap.cost
+    shade = np.where(np.isfinite(cost), cost - 1.0, np.nan)
+    ax.imshow(np.isinf(cost), origin="lower", extent=_extent(costmap), cmap="Greys",
+              vmin=0, vmax=2.5)
+    ax.imshow(shade, origin="lower", extent=_extent(costmap), cmap="YlOrBr", alpha=0.5,
+              vmin=0, vmax=max(float(np.nanmax(shade)), 1e-9))
+    ax.imshow(np.ma.masked_where(~costmap.occupied, costmap.occupied), origin="lower",
+              extent=_extent(costmap), cmap="gray_r", vmin=0, vmax=1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+
+
+def plot_costmap(costmap: Costmap, paths: Sequence[tuple[str, np.ndarray]] = (),
+                 robot: np.ndarray | None = None, title: str = "") -> Figure:
+    """The cost map with labelled paths (world ``(n, 2)`` points) and the robot."""
+    fig = Figure(figsize=(6, 6))
+    ax = fig.add_subplot()
+    draw_costmap(ax, costmap)
+    for label, xy in paths:
+        ax.plot(xy[:, 0], xy[:, 1], lw=2, label=label)
+    if robot is not None:
+        ax.plot(robot[0], robot[1], "o", color="tab:orange", ms=9, label="robot")
+    if paths or robot is not None:
+        ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(title or f"cost map, {costmap.resolution * 100:.0f} cm cells")
+    return fig
+
+
+def cells_to_xy(costmap: Costmap, cells: Sequence[int]) -> np.ndarray:
+    """World coordinates of a path of flat cell ids."""
+    return costmap.cell_to_world(*np.divmod(np.asarray(cells), costmap.shape[1]))
+
+
+def plot_dwa_utility(result: DwaResult, title: str = "") -> Figure:
+    """The value ``V = w1 H + w2 S + w3 D`` over the velocity grid, like the seed's Fig. 7.
+
+    Unsafe velocities (outside ``V_safe``) are hatched; the chosen one is a star.
+    """
+    fig = Figure(figsize=(9, 3.6))
+    panels = (("value V", result.utility), ("distance D", result.distance),
+              ("heading H", result.heading))
+    extent = (result.w[0], result.w[-1], result.v[0], result.v[-1])
+    for k, (name, grid) in enumerate(panels):
+        ax = fig.add_subplot(1, 3, k + 1)
+        image = ax.imshow(grid, origin="lower", extent=extent, aspect="auto", cmap="viridis")
+        fig.colorbar(image, ax=ax, shrink=0.8)
+        unsafe = np.ma.masked_where(result.safe, np.ones_like(grid))
+        ax.contourf(result.w, result.v, unsafe, levels=[0.5, 1.5], colors="none",
+                    hatches=["///"])
+        if result.command is not None:
+            ax.plot(result.command[1], result.command[0], "*", color="red", ms=12)
+        ax.set_xlabel("ω [rad/s]")
+        ax.set_ylabel("v [m/s]")
+        ax.set_title(name)
+    fig.suptitle(title or "DWA utility over (v, ω); hatched: not in V_safe")
+    fig.tight_layout()
+    return fig
+
+
+def plot_parking(results: Sequence[ParkingResult], costmap: Costmap | None = None,
+                 title: str = "") -> Figure:
+    """Parking candidates (grey: rejected, green: feasible) and the chosen pose."""
+    fig = Figure(figsize=(6, 6))
+    ax = fig.add_subplot()
+    if costmap is not None:
+        draw_costmap(ax, costmap)
+    for result in results:
+        c = result.candidates
+        ax.scatter(c[~result.feasible, 0], c[~result.feasible, 1], s=6, color="0.6")
+        ax.scatter(c[result.feasible, 0], c[result.feasible, 1], s=8, color="tab:green")
+        ax.plot(result.target.x, result.target.y, "X", color="tab:purple", ms=10)
+        if result.chosen is not None:
+            p = result.chosen
+            ax.arrow(p.x, p.y, 0.3 * np.cos(p.theta), 0.3 * np.sin(p.theta), width=0.04,
+                     color="tab:red", length_includes_head=True)
+    ax.set_aspect("equal")
+    ax.set_title(title or "parking candidates: green feasible, red arrow chosen")
+    return fig
+
+
+def plot_drive(costmap: Costmap, outcomes: Sequence[object], title: str = "") -> Figure:
+    """Trajectories of navigate outcomes over the cost map, with their end poses."""
+    fig = Figure(figsize=(6, 6))
+    ax = fig.add_subplot()
+    draw_costmap(ax, costmap)
+    for outcome in outcomes:
+        xy = outcome.trajectory
+        ax.plot(xy[:, 0], xy[:, 1], lw=2, label=outcome.reason)
+        x, y, yaw = outcome.final_pose
+        ax.arrow(x, y, 0.3 * np.cos(yaw), 0.3 * np.sin(yaw), width=0.04, color="tab:red",
+                 length_includes_head=True)
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(title or "driven trajectories")
+    return fig
