@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import base64
 import json
+import re
 
 import pytest
+import umsgpack
 
 from carebook import pddl_path
 from carebook.cli import main
@@ -81,3 +84,9 @@ def test_demo_writes_plans_and_figures(capsys, tmp_path):
         assert (folder / "plan.svg").exists()
     assert "1. The robot looks for the person" in out
     assert "pre-recorded video" in out
+    page = (tmp_path / "home.html").read_text()
+    assert page.startswith("<!DOCTYPE html>") and "MeshCat.Viewer" in page
+    blobs = re.findall(r"data:application/octet-binary;base64,([A-Za-z0-9+/=]+)", page)
+    drawn = {umsgpack.unpackb(base64.b64decode(b)).get("path", "") for b in blobs}
+    bodies = {path.split("/")[3] for path in drawn if path.startswith("/meshcat/home/")}
+    assert {"robot", "person", "pill_box", "kitchen_table", "high_shelf"} <= bodies

@@ -2,7 +2,9 @@
 
 Plans both baseline care protocols of seed 000 (medication reminder, preventing
 wandering at night), prints them in plain language and writes, per protocol, the plan
-as JSON, as a text tree, as plain-language steps and as a figure under ``--out``.
+as JSON, as a text tree, as plain-language steps and as a figure under ``--out``; then
+builds the default simulated home and writes its 3D view as a self-contained page
+(``home.html``).
 """
 
 from __future__ import annotations
@@ -23,6 +25,9 @@ PROTOCOLS = ("medication", "wandering")
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=Path("out"),
                         help="folder for plans and figures (default: out)")
+    parser.add_argument("--layout", default="default",
+                        help="home layout for the 3D view (default: default)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the simulated home")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -48,5 +53,19 @@ def run(args: argparse.Namespace) -> int:
         write_text(folder / "plan_plain.txt", plain + "\n")
         save_plan_figure(graph, folder / "plan.svg", title=f"{protocol}: baseline plan")
         save_plan_figure(graph, folder / "plan.png", title=f"{protocol}: baseline plan")
-    print(f"wrote plans and figures under {args.out}/")
+    write_home_view(args.layout, args.seed, args.out / "home.html")
+    print(f"wrote plans, figures and the home's 3D view under {args.out}/")
     return 1 if failures else 0
+
+
+def write_home_view(layout: str, seed: int, path: Path) -> None:
+    """Build the simulated home and save its overview as a static meshcat page."""
+    from carebook.home import Home
+    from carebook.ui.meshcat_view import HomeView
+
+    with Home(layout, seed=seed) as home:
+        view = HomeView(home)
+        view.set_camera("overview")
+        view.save_html(path)
+        print(f"== home {home.layout.name!r}: {len(home.layout.rooms)} rooms, "
+              f"{len(home.hub.sensor_ids)} smart-home sensors; 3D view in {path}")
