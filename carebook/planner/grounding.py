@@ -66,13 +66,30 @@ class GroundAction:
 
 @dataclass
 class GroundTask:
-    """A grounded contingent task: fluents, actions, initial worlds and goal."""
+    """A grounded contingent task: fluents, actions, the initial belief and the goal.
+
+    The initial belief is kept in factored form -- ``base`` (the fluents known true),
+    ``unknown`` (the fluents that may be either) and ``constraints`` (``oneof``/``or``
+    clauses over them); :attr:`initial_worlds` enumerates it explicitly on first use,
+    which is exponential in the number of independent unknowns
+    (:mod:`carebook.planner.belief` never does).
+    """
 
     atoms: list[str]
     actions: list[GroundAction]
-    initial_worlds: list[int]
     goal: Condition
     atom_index: dict[str, int] = field(default_factory=dict)
+    base: int = 0
+    unknown: list[int] = field(default_factory=list)
+    constraints: list[tuple[str, list[Condition]]] = field(default_factory=list)
+    _worlds: list[int] | None = field(default=None, repr=False, compare=False)
+
+    @property
+    def initial_worlds(self) -> list[int]:
+        """Every initial world (bit mask), enumerated once and cached."""
+        if self._worlds is None:
+            self._worlds = list(initial_worlds_of(self.base, self.unknown, self.constraints))
+        return self._worlds
 
     def atom_name(self, index: int) -> str:
         return self.atoms[index]
@@ -262,45 +279,64 @@ def ground(domain: Domain, problem: Problem) -> GroundTask:
         g.fluent(key)
     constraints = [(kind, [g.condition(p, {}) for p in parts]) for kind, parts in g.constraints]
     unknown = sorted(g.atom_index[k] for k in g.uncertain)
-    worlds = list(_initial_worlds(base, unknown, constraints))
-    return GroundTask(g.atoms, actions, worlds, goal, g.atom_index)
+    return GroundTask(g.atoms, actions, goal, g.atom_index, base, unknown, constraints)
 
 
-def _initial_worlds(
+def initial_worlds_of(
     base: int, unknown: list[int], constraints: list[tuple[str, list[Condition]]]
 ) -> Iterator[int]:
     """Enumerate every assignment of the unknown fluents that satisfies the constraints.
 
     ``oneof``: exactly one part holds; ``or``: at least one does.  Backtracking over the
-    unknown fluents checks each constraint as soon as all its fluents are assigned.
+    unknown fluents; after each assignment every constraint that reads the fluent is
+    evaluated three-valued, so a ``oneof`` over n fluents costs n worlds, not ``2^n``.
     """
-    order = {atom: position for position, atom in enumerate(unknown)}
-    ready_at: dict[int, list[tuple[str, list[Condition]]]] = {}
+    assigned_base = ~sum(1 << a for a in unknown)
+    watch: dict[int, list[tuple[str, list[Condition]]]] = {}
     for kind, parts in constraints:
-        atoms = {a for part in parts for a in _condition_atoms(part)}
-        last = max((order[a] for a in atoms if a in order), default=-1)
-        ready_at.setdefault(last, []).append((kind, parts))
+        atoms = {a for part in parts for a in condition_atoms(part)}
+        for atom in sorted(atoms):
+            watch.setdefault(atom, []).append((kind, parts))
 
-    def satisfied(world: int, position: int) -> bool:
-        for kind, parts in ready_at.get(position, ()):
-            count = sum(holds(p, world) for p in parts)
-            if (kind == "oneof" and count != 1) or (kind == "or" and count < 1):
-                return False
-        return True
+    def possible(kind: str, parts: list[Condition], world: int, assigned: int) -> bool:
+        values = [_holds3(part, world, assigned) for part in parts]
+        true = values.count(True)
+        if kind == "oneof":
+            return true <= 1 and (true == 1 or None in values)
+        return true >= 1 or None in values
 
-    if not satisfied(base, -1):
+    if not all(possible(kind, parts, base, assigned_base) for kind, parts in constraints):
         return
 
-    def extend(position: int, world: int) -> Iterator[int]:
+    def extend(position: int, world: int, assigned: int) -> Iterator[int]:
         if position == len(unknown):
             yield world
             return
+        atom = unknown[position]
+        now = assigned | 1 << atom
         for value in (0, 1):
-            candidate = world | (value << unknown[position])
-            if satisfied(candidate, position):
-                yield from extend(position + 1, candidate)
+            candidate = world | (value << atom)
+            if all(possible(kind, parts, candidate, now) for kind, parts in watch.get(atom, ())):
+                yield from extend(position + 1, candidate, now)
 
-    yield from extend(0, base)
+    yield from extend(0, base, assigned_base)
+
+
+def _holds3(condition: Condition, world: int, assigned: int) -> bool | None:
+    """Three-valued :func:`holds`: ``None`` while it depends on unassigned fluents."""
+    kind = condition[0]
+    if kind == "atom":
+        return bool(world >> condition[1] & 1) if assigned >> condition[1] & 1 else None
+    if kind == "not":
+        inner = _holds3(condition[1], world, assigned)
+        return None if inner is None else not inner
+    if kind in ("and", "or"):
+        values = [_holds3(c, world, assigned) for c in condition[1]]
+        decisive = kind == "or"
+        if decisive in values:
+            return decisive
+        return None if None in values else not decisive
+    return kind == "true"
 
 
 def _junction(kind: str, parts: list[Condition]) -> Condition:
@@ -327,14 +363,14 @@ def _merge_effects(effects: list[ConditionalEffect]) -> tuple[ConditionalEffect,
     return tuple(ConditionalEffect(c, add, delete) for c, (add, delete) in merged.items())
 
 
-def _condition_atoms(condition: Condition) -> Iterator[int]:
+def condition_atoms(condition: Condition) -> Iterator[int]:
     if condition[0] == "atom":
         yield condition[1]
     elif condition[0] in ("and", "or"):
         for part in condition[1]:
-            yield from _condition_atoms(part)
+            yield from condition_atoms(part)
     elif condition[0] == "not":
-        yield from _condition_atoms(condition[1])
+        yield from condition_atoms(condition[1])
 
 
 def _formula_atoms(formula: Formula | None) -> Iterator[Atom]:

@@ -1,30 +1,56 @@
-"""A first contingent planner: AND-OR search over belief states.
+"""Contingent planning by heuristic AND-OR search over factored belief states.
 
-A belief state is the set of worlds (bit masks) the robot cannot yet tell apart.  Standard
-contingent semantics (Hoffmann & Brafman 2005, the planner behind seed 000's
-"A Knowledge-engineering-enhanced AI planner"): an action applies when its precondition
-holds in *every* world of the belief; its effects, conditional ones included, apply per
-world; an action with ``:observe (p)`` splits the belief into the worlds where ``p`` is
-true and those where it is false, and the plan branches on the observation; the goal
-must hold in every world.
+Contingent semantics as in Contingent-FF (Hoffmann & Brafman 2005), the planner behind seed
+000's "A Knowledge-engineering-enhanced AI planner": an action applies when its
+precondition holds in *every* world of the belief; effects apply per world; an action
+with ``:observe (p)`` splits the belief into the worlds where ``p`` is true and those where
+it is false, and the plan branches; the goal must hold in every world.
 
-The search is iterative deepening on the height of the plan (the longest branch), with
-memoised solutions and failures per belief, so the plan found is one of least height and
-equal belief states share a node of the :class:`~carebook.planner.graph.PlanGraph`.
-Correctness first: beliefs are enumerated explicitly, which is exponential in the number
-of independent unknowns.
+The seed's Discussion notes that Contingent-FF stops coping as protocols grow, and points
+to planners built on fully observable non-deterministic (FOND) techniques (PO-PRP, Muise,
+McIlraith & Belle 2014).  This search follows that route inside the AO* family (Nilsson
+1980; Hansen & Zilberstein 2001 for LAO*'s graphs with cycles):
+
+1. The explicit AND-OR graph has one OR node per belief (:mod:`~carebook.planner.belief`,
+   so equal beliefs are one node) and one AND connector per useful action.
+2. An *open* belief -- the root, or an outcome of a sensing step not handled yet -- is
+   expanded by a *weak plan*: A* over beliefs on the all-outcomes determinisation (the
+   search picks each sensing outcome), guided by ``h_add`` on knowledge literals
+   (:mod:`~carebook.planner.heuristic`), ending at the goal or at any belief already
+   **solved** (AO*'s SOLVED label: a node all of whose plan leads to the goal).  Reusing
+   solved beliefs is what merges branches into a DAG.
+3. The weak plan's steps become the marked connectors of the partial solution graph; the
+   other outcome of each sensing step becomes a new open tip.  Tips are expanded deepest
+   first, so a later branch usually meets a solved belief and stops.
+4. Dead ends: a belief whose possibility relaxation cannot reach the goal, or from which
+   no weak plan exists, is dead; every connector into it is withdrawn and its parents are
+   opened again (PRP's forbidden state-action pairs).  The root dead means unsolvable.
+5. Limits on expanded beliefs and on time end the search with status ``timeout``.
+
+Plans are not guaranteed optimal, but every branch is a shortest-found weak plan, so no
+step is useless; the plan graph is a DAG whose size follows the distinct beliefs, not the
+tree.  The exhaustive first planner lives on in :mod:`carebook.planner.reference`.
 """
 
 from __future__ import annotations
 
+import heapq
+import itertools
 import time
 from dataclasses import dataclass
 
 from carebook.pddl import Domain, Problem
+from carebook.planner.belief import Belief, BeliefSpace
 from carebook.planner.graph import GOAL, PlanGraph, PlanNode
-from carebook.planner.grounding import GroundAction, GroundTask, apply_effects, ground, holds
+from carebook.planner.grounding import GroundTask, ground
+from carebook.planner.heuristic import INFINITY, RelaxedPlanHeuristic
 
-Belief = frozenset[int]
+#: a marked connector: the action index and its children (one, or two for sensing)
+Connector = tuple[int, tuple[Belief, ...]]
+#: one step of a weak plan: belief, action, children, the child the plan follows
+Step = tuple[Belief, int, tuple[Belief, ...], Belief]
+#: weight of the heuristic in the weak-plan search (``g + WEIGHT * h``)
+WEIGHT = 3.0
 
 
 @dataclass(frozen=True)
@@ -33,7 +59,7 @@ class PlannerOptions:
 
     time_limit: float = 60.0  # [s] compute budget, grounding included
     node_limit: int = 500_000  # belief states expanded before giving up
-    max_height: int = 200  # longest branch considered [actions]
+    max_height: int = 200  # longest weak plan considered [actions]
 
 
 class _LimitReachedError(Exception):
@@ -41,74 +67,191 @@ class _LimitReachedError(Exception):
 
 
 class _AndOrSearch:
-    def __init__(self, task: GroundTask, options: PlannerOptions, deadline: float) -> None:
-        self.task = task
+    def __init__(self, space: BeliefSpace, options: PlannerOptions, deadline: float) -> None:
+        self.space = space
+        self.h = RelaxedPlanHeuristic(space)
         self.options = options
         self.deadline = deadline
         self.expanded = 0
-        self.solved: dict[Belief, tuple[int, GroundAction | None, tuple[Belief, ...]]] = {}
-        self.failed: dict[Belief, int] = {}
-        self.cutoff = False
+        self.weak_plans = 0
+        self.solved: dict[Belief, Connector] = {}
+        self.parents: dict[Belief, dict[Belief, None]] = {}
+        self.complete: set[Belief] = set()  # SOLVED: every branch below reaches the goal
+        self.dead: set[Belief] = set()
+        self._goal: dict[Belief, bool] = {}
+        self._successors: dict[Belief, list[Connector]] = {}
 
-    def goal_holds(self, belief: Belief) -> bool:
-        return all(holds(self.task.goal, w) for w in belief)
+    # -- the explicit graph -----------------------------------------------------------
+    def is_goal(self, belief: Belief) -> bool:
+        known = self._goal.get(belief)
+        if known is None:
+            known = self._goal[belief] = self.space.is_goal(belief)
+        return known
 
-    def applicable(self, action: GroundAction, belief: Belief) -> bool:
-        return all(holds(action.precondition, w) for w in belief)
+    def terminal(self, belief: Belief) -> bool:
+        return belief in self.complete or self.is_goal(belief)
 
-    def successors(self, action: GroundAction, belief: Belief) -> tuple[Belief, ...] | None:
-        """The belief(s) after ``action``: two for sensing, one otherwise, None if useless."""
-        if action.observe is not None:
-            bit = 1 << action.observe
-            yes = frozenset(w for w in belief if w & bit)
-            no = belief - yes
-            if not yes or not no:
-                return None  # nothing to learn
-            return tuple(frozenset(apply_effects(action, w) for w in part) for part in (yes, no))
-        after = frozenset(apply_effects(action, w) for w in belief)
-        return None if after == belief else (after,)
+    def successors(self, belief: Belief) -> list[Connector]:
+        out = self._successors.get(belief)
+        if out is None:
+            out = self._successors[belief] = self.space.successors(belief)
+        return out
 
-    def solve(self, belief: Belief, budget: int, path: set[Belief]) -> int | None:
-        """Height of a plan for ``belief`` within ``budget`` steps, or None."""
-        known = self.solved.get(belief)
-        if known is not None and known[0] <= budget:
-            return known[0]
-        if self.goal_holds(belief):
-            self.solved[belief] = (0, None, ())
-            return 0
-        if budget == 0:
-            self.cutoff = True
-            return None
-        if self.failed.get(belief, -1) >= budget or belief in path:
-            return None
+    def tick(self) -> None:
         self.expanded += 1
         if self.expanded > self.options.node_limit:
-            limit = self.options.node_limit
-            raise _LimitReachedError(f"node limit of {limit} belief states reached")
-        if self.expanded % 512 == 0 and time.perf_counter() > self.deadline:
+            raise _LimitReachedError(
+                f"node limit of {self.options.node_limit} belief states reached")
+        if self.expanded % 256 == 0 and time.perf_counter() > self.deadline:
             raise _LimitReachedError(f"time limit of {self.options.time_limit:g} s reached")
-        path.add(belief)
-        try:
-            for action in self.task.actions:
-                if not self.applicable(action, belief):
-                    continue
-                children = self.successors(action, belief)
-                if children is None:
-                    continue
-                heights = []
+
+    # -- weak plans --------------------------------------------------------------------
+    def weak_plan(self, start: Belief) -> list[Step] | None:
+        """A* from ``start`` to the goal or a solved belief, choosing sensing outcomes.
+
+        The cost ``g`` of a path counts one per action plus, for every outcome it does
+        not follow, how much more that outcome is estimated to need than the one
+        followed (zero if it is already solved): the work a split adds to the partial
+        solution graph, assuming the branches meet again.  So sensing is put off until
+        it is needed.  Beliefs are taken in order of ``g + W h`` (weighted A*, Pohl
+        1970; ``W`` = :data:`WEIGHT`), which runs down a plateau of equally good orders
+        -- M medications can be handled in M! orders -- instead of across it; ties go
+        to the deeper belief (smaller ``h``), then to fewer sensing steps.
+        """
+        h0 = self.h(start)
+        if h0 == INFINITY:
+            self.dead.add(start)
+            return None
+        self.weak_plans += 1
+        cost = {start: 0.0}
+        depth = {start: 0}
+        sensed = {start: 0}
+        came: dict[Belief, tuple[Belief, int, tuple[Belief, ...]]] = {}
+        order = itertools.count()
+        queue = [(WEIGHT * h0, h0, 0, next(order), start)]
+        closed: set[Belief] = set()
+        while queue:
+            belief = heapq.heappop(queue)[-1]
+            if belief in closed:
+                continue
+            if belief is not start and self.terminal(belief):
+                return self._path(start, belief, came)
+            closed.add(belief)
+            self.tick()
+            below = depth[belief] + 1
+            if below > self.options.max_height:
+                continue
+            for index, children in self.successors(belief):
+                splits = sensed[belief] + (len(children) > 1)
+                values = []
                 for child in children:
-                    height = self.solve(child, budget - 1, path)
-                    if height is None:
+                    value = 0 if self.terminal(child) else (
+                        INFINITY if child in self.dead else self.h(child))
+                    if value == INFINITY:
+                        self.dead.add(child)
                         break
-                    heights.append(height)
+                    values.append(value)
                 else:
-                    best = 1 + max(heights)
-                    self.solved[belief] = (best, action, children)
-                    return best
-        finally:
-            path.discard(belief)
-        self.failed[belief] = max(budget, self.failed.get(belief, -1))
+                    for child, value in zip(children, values, strict=True):
+                        extra = sum(max(0.0, other - value) for other in values)
+                        paid = cost[belief] + 1 + extra
+                        if paid < cost.get(child, INFINITY):
+                            cost[child] = paid
+                            depth[child] = below
+                            sensed[child] = splits
+                            came[child] = (belief, index, children)
+                            heapq.heappush(queue, (paid + WEIGHT * value, value, splits,
+                                                   next(order), child))
         return None
+
+    @staticmethod
+    def _path(start: Belief, end: Belief, came: dict) -> list[Step]:
+        steps: list[Step] = []
+        belief = end
+        while belief != start:
+            parent, index, children = came[belief]
+            steps.append((parent, index, children, belief))
+            belief = parent
+        steps.reverse()
+        return steps
+
+    # -- the partial solution graph --------------------------------------------------------
+    def mark(self, steps: list[Step], tips: list[Belief]) -> None:
+        """Make a weak plan's steps the marked connectors; open the other outcomes."""
+        for belief, index, children, _ in steps:
+            old = self.solved.get(belief)
+            if old is not None:
+                for child in old[1]:
+                    self.parents.get(child, {}).pop(belief, None)
+            self.solved[belief] = (index, children)
+            for child in children:
+                self.parents.setdefault(child, {})[belief] = None
+        for _, _, children, chosen in steps:
+            for child in children:
+                if child != chosen and child not in self.solved and not self.terminal(child):
+                    tips.append(child)
+        for belief, _, _, _ in reversed(steps):
+            self.settle(belief)
+
+    def settle(self, belief: Belief) -> None:
+        """Label ``belief`` SOLVED if all its children are, and propagate upwards."""
+        work = [belief]
+        while work:
+            node = work.pop()
+            if node in self.complete or node not in self.solved:
+                continue
+            if all(self.terminal(child) for child in self.solved[node][1]):
+                self.complete.add(node)
+                work.extend(self.parents.get(node, ()))
+
+    def withdraw(self, belief: Belief, tips: list[Belief]) -> None:
+        """``belief`` is dead: withdraw every connector into it and reopen its parents."""
+        self.dead.add(belief)
+        for parent in self.parents.pop(belief, {}):
+            connector = self.solved.pop(parent, None)
+            if connector is None:
+                continue
+            for child in connector[1]:
+                self.parents.get(child, {}).pop(parent, None)
+            tips.append(parent)
+
+    def open_tips(self, root: Belief) -> list[Belief]:
+        """Unsolved beliefs reachable from the root through marked connectors."""
+        seen, stack, tips = {root}, [root], []
+        while stack:
+            belief = stack.pop()
+            if self.is_goal(belief):
+                continue
+            connector = self.solved.get(belief)
+            if connector is None:
+                tips.append(belief)
+                continue
+            for child in connector[1]:
+                if child not in seen:
+                    seen.add(child)
+                    stack.append(child)
+        return tips[::-1]
+
+    def search(self, root: Belief) -> bool:
+        """Grow the solution graph until the root is SOLVED (True) or dead (False)."""
+        tips = [root]
+        while tips:
+            while tips:
+                belief = tips.pop()
+                if belief in self.dead:
+                    self.withdraw(belief, tips)
+                    continue
+                if belief in self.solved or self.terminal(belief):
+                    continue
+                steps = self.weak_plan(belief)
+                if steps is None:
+                    self.withdraw(belief, tips)
+                else:
+                    self.mark(steps, tips)
+            if root in self.dead:
+                return False
+            tips = self.open_tips(root)
+        return True
 
     def graph(self, root: Belief) -> tuple[str, dict[str, PlanNode]]:
         """Number the solved beliefs breadth-first from the root into plan nodes."""
@@ -116,7 +259,7 @@ class _AndOrSearch:
         order: list[Belief] = []
 
         def ident(belief: Belief) -> str:
-            if self.solved[belief][1] is None:
+            if self.is_goal(belief):
                 return GOAL
             if belief not in ids:
                 ids[belief] = f"n{len(ids)}"
@@ -125,17 +268,14 @@ class _AndOrSearch:
 
         root_id = ident(root)
         nodes: dict[str, PlanNode] = {}
-        position = 0
-        while position < len(order):
-            belief = order[position]
-            position += 1
-            _, action, children = self.solved[belief]
-            assert action is not None
+        for belief in order:  # grows while it is read
+            index, children = self.solved[belief]
+            action = self.space.task.actions[index]
             node_id = ids[belief]
             if action.observe is not None:
                 yes, no = (ident(c) for c in children)
                 nodes[node_id] = PlanNode(node_id, action.name,
-                                          self.task.atom_name(action.observe), yes, no)
+                                          self.space.task.atom_name(action.observe), yes, no)
             else:
                 nodes[node_id] = PlanNode(node_id, action.name, next=ident(children[0]))
         return root_id, nodes
@@ -146,31 +286,30 @@ def plan_task(task: GroundTask, options: PlannerOptions | None = None,
     """Plan for an already grounded task (see :func:`plan`)."""
     options = options or PlannerOptions()
     started = time.perf_counter() if started is None else started
-    search = _AndOrSearch(task, options, started + options.time_limit)
-    root: Belief = frozenset(task.initial_worlds)
+    space = BeliefSpace(task)
+    search = _AndOrSearch(space, options, started + options.time_limit)
+    root = space.initial
 
     def finish(status: str, reason: str = "", root_id: str | None = None,
                nodes: dict[str, PlanNode] | None = None) -> PlanGraph:
-        stats = {"expanded": search.expanded, "worlds": len(root),
-                 "actions": len(task.actions), "fluents": len(task.atoms)}
+        stats = {"expanded": search.expanded, "worlds": space.worlds(root),
+                 "groups": len(space.group_masks), "actions": len(task.actions),
+                 "fluents": len(task.atoms), "tracked": space.relevant.bit_count(),
+                 "weak_plans": search.weak_plans, "dead_ends": len(search.dead)}
         return PlanGraph(status, root_id, nodes or {}, time.perf_counter() - started,
                          reason, stats)
 
-    if not root:
+    if space.contradictory:
         return finish("unsolvable", "the initial state is contradictory: no world satisfies "
                       "its oneof/or constraints")
     try:
-        for budget in range(options.max_height + 1):
-            search.cutoff = False
-            if search.solve(root, budget, set()) is not None:
-                root_id, nodes = search.graph(root)
-                return finish("solved", root_id=root_id, nodes=nodes)
-            if not search.cutoff:
-                return finish("unsolvable", "no sequence of actions reaches the goal in every "
-                              "possible world")
+        if not search.search(root):
+            return finish("unsolvable", "no sequence of actions reaches the goal in every "
+                          "possible world")
     except _LimitReachedError as limit:
         return finish("timeout", f"gave up: {limit}")
-    return finish("timeout", f"gave up: no plan of height {options.max_height} or less")
+    root_id, nodes = search.graph(root)
+    return finish("solved", root_id=root_id, nodes=nodes)
 
 
 def plan(domain: Domain, problem: Problem, options: PlannerOptions | None = None) -> PlanGraph:
@@ -187,7 +326,7 @@ def plan(domain: Domain, problem: Problem, options: PlannerOptions | None = None
     -------
     PlanGraph
         ``status`` is ``"solved"``, ``"unsolvable"`` or ``"timeout"``; when solved, a
-        plan of least height whose equal belief states share nodes.
+        plan graph in which equal belief states share one node.
     """
     started = time.perf_counter()
     return plan_task(ground(domain, problem), options, started)

@@ -1,0 +1,428 @@
+"""Factored belief states: independent groups of unknowns, only what can still matter.
+
+A belief is the set of worlds the robot cannot yet tell apart (seed 000, "A
+Knowledge-engineering-enhanced AI planner": Contingent-FF's semantics, Hoffmann & Brafman
+2005).  Enumerating it explodes as protocols grow -- M medications, each unknown, are
+``2^M`` worlds -- so :class:`BeliefSpace` stores a belief as ``(known, groups)``:
+
+* ``known`` -- the fluents whose value is the same in every world, as one bit mask;
+* ``groups`` -- one ``frozenset`` of partial worlds per *group* of fluents that may be
+  correlated.  The belief is the cross product of its groups.
+
+Groups are the connected components of the fluents that can ever be uncertain, linked by
+the ``oneof``/``or`` clauses of ``:init`` and by every conditional effect whose condition
+reads an uncertain fluent (the effect's fluents then depend on it).  Nothing else can
+correlate two fluents: an unconditional effect sets a fluent alike in every world, and a
+sensing action only selects worlds.  So the product form is exact, not an approximation.
+
+*Relevance* drops what cannot matter (Bonet & Geffner's relevance analysis, as used by
+Contingent-FF's and K-planner's reductions): a fluent is tracked only if the goal, the
+precondition or an effect condition of an action that can change a tracked fluent, or an
+observation correlated with a tracked fluent reads it.  It is recomputed as goals are
+reached for good: a goal fact that holds in every world and that no action can undo frees
+every fluent that only served it, so "medication 3 was taken" and "the caregiver was
+called about medication 3" become the same belief once medication 3 is handled.  That
+is what keeps plan graphs linear where their trees are exponential.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+from carebook.planner.grounding import (
+    Condition,
+    GroundAction,
+    GroundTask,
+    condition_atoms,
+    holds,
+    initial_worlds_of,
+)
+
+#: ``(known, groups)``: a bit mask and one frozenset of partial worlds per group
+Belief = tuple[int, tuple[frozenset[int], ...]]
+#: ``(condition, add mask, delete mask)``
+Effect = tuple[Condition, int, int]
+
+
+def atom_mask(condition: Condition) -> int:
+    """The fluents a compiled condition reads, as a bit mask."""
+    mask = 0
+    for atom in condition_atoms(condition):
+        mask |= 1 << atom
+    return mask
+
+
+def literal_masks(condition: Condition) -> tuple[int, int] | None:
+    """``(positive, negative)`` masks if ``condition`` is a conjunction of literals."""
+    parts = condition[1] if condition[0] == "and" else (condition,)
+    positive = negative = 0
+    for part in parts:
+        if part[0] == "atom":
+            positive |= 1 << part[1]
+        elif part[0] == "not" and part[1][0] == "atom":
+            negative |= 1 << part[1][1]
+        elif part[0] != "true":
+            return None
+    return positive, negative
+
+
+class _Components:
+    """Union-find over fluent indices."""
+
+    def __init__(self) -> None:
+        self.parent: dict[int, int] = {}
+
+    def find(self, atom: int) -> int:
+        root = self.parent.setdefault(atom, atom)
+        while root != self.parent[root]:
+            root = self.parent[root]
+        while self.parent[atom] != root:
+            self.parent[atom], atom = root, self.parent[atom]
+        return root
+
+    def union(self, mask: int) -> None:
+        atoms = bits(mask)
+        for atom in atoms[1:]:
+            self.parent[self.find(atom)] = self.find(atoms[0])
+        if atoms:
+            self.find(atoms[0])
+
+
+def bits(mask: int) -> list[int]:
+    """The indices of the set bits of ``mask``, lowest first."""
+    out = []
+    while mask:
+        low = mask & -mask
+        out.append(low.bit_length() - 1)
+        mask ^= low
+    return out
+
+
+@dataclass(frozen=True)
+class CompiledAction:
+    """A ground action compiled for factored beliefs."""
+
+    index: int
+    action: GroundAction
+    literals: tuple[int, int] | None  # precondition as (positive, negative) masks
+    known_effects: tuple[Effect, ...]
+    group_effects: tuple[tuple[int, tuple[Effect, ...]], ...]
+    observe_group: int  # group of the observed fluent; -1 if it is known or none
+    reads: int  # fluents read by the precondition, the observation and effect conditions
+
+
+class BeliefSpace:
+    """The factored belief states of one grounded task (see the module docstring)."""
+
+    def __init__(self, task: GroundTask) -> None:
+        self.task = task
+        actions = task.actions
+        self.goal_mask = atom_mask(task.goal)
+        goal_literals = literal_masks(task.goal)
+        self.goal_literals = goal_literals
+        uncertain = 0
+        for atom in task.unknown:
+            uncertain |= 1 << atom
+        changed = True
+        while changed:  # fluents that a condition on an uncertain fluent may change
+            changed = False
+            for action in actions:
+                for effect in action.effects:
+                    touched = effect.add | effect.delete
+                    if atom_mask(effect.condition) & uncertain and touched & ~uncertain:
+                        uncertain |= touched
+                        changed = True
+        self.uncertain = uncertain
+        clauses = [atom_mask_all(parts) & uncertain for _, parts in task.constraints]
+        wide = _Components()  # every coupling: used for relevance of observations
+        for mask in clauses:
+            wide.union(mask)
+        for action in actions:
+            for effect in action.effects:
+                reads = atom_mask(effect.condition) & uncertain
+                if reads:
+                    wide.union(reads | effect.add | effect.delete)
+        roots: dict[int, int] = {}
+        for atom in bits(uncertain):
+            roots[wide.find(atom)] = roots.get(wide.find(atom), 0) | 1 << atom
+        self._wide = {atom: roots[wide.find(atom)] for atom in bits(uncertain)}
+        deleted = added = 0
+        for action in actions:
+            for effect in action.effects:
+                deleted |= effect.delete
+                added |= effect.add
+        self._monotone = (~deleted, ~added)  # goal literals no action can undo
+        self._relevance: dict[int, tuple[int, tuple[int, ...]]] = {}
+        self.relevant = self.relevance(0)[0]
+        # -- the groups actually tracked --------------------------------------------
+        narrow = _Components()
+        for mask in clauses:
+            narrow.union(mask)
+        for action in actions:
+            for effect in action.effects:
+                reads = atom_mask(effect.condition) & uncertain
+                touched = effect.add | effect.delete
+                if reads and touched & self.relevant:
+                    narrow.union(reads | touched)
+        members: dict[int, int] = {}
+        for atom in bits(uncertain):
+            root = narrow.find(atom)
+            members[root] = members.get(root, 0) | 1 << atom
+        unknown_mask = sum(1 << a for a in task.unknown)
+        self.group_masks: list[int] = []  # tracked fluents of each group
+        self.contradictory = False
+        initial_groups: list[frozenset[int]] = []
+        self.initial_counts: list[int] = []  # worlds of every group, tracked or not
+        for root in sorted(members, key=lambda r: members[r] & -members[r]):
+            full = members[root]
+            parts = [c for c, mask in zip(task.constraints, clauses, strict=True)
+                     if mask & full]
+            worlds = initial_worlds_of(task.base, bits(full & unknown_mask), parts)
+            tracked = full & self.relevant
+            if not tracked:
+                count = sum(1 for _ in itertools.islice(worlds, 1))
+                self.contradictory |= count == 0
+                continue
+            seen = [w & full for w in worlds]
+            self.initial_counts.append(len(seen))
+            self.contradictory |= not seen
+            self.group_masks.append(tracked)
+            initial_groups.append(frozenset(w & tracked for w in seen))
+        free = [(kind, parts) for (kind, parts), mask in
+                zip(task.constraints, clauses, strict=True) if not mask]
+        if free and next(initial_worlds_of(task.base, [], free), None) is None:
+            self.contradictory = True
+        self.group_of = {a: g for g, mask in enumerate(self.group_masks) for a in bits(mask)}
+        self.grouped = sum(self.group_masks)
+        self.known_mask = self.relevant & ~self.grouped
+        self.compiled = [self._compile(i, a) for i, a in enumerate(actions)]
+        self._stats: dict[frozenset[int], tuple[int, int]] = {}
+        self.initial: Belief = self.canonical(
+            (task.base & self.known_mask, tuple(initial_groups)), self.relevant)
+
+    # -- relevance -------------------------------------------------------------------
+    def relevance(self, reached: int) -> tuple[int, tuple[int, ...]]:
+        """``(tracked fluents, relevant action indices)`` once ``reached`` goals hold for good.
+
+        A fixpoint: start from the goal fluents not yet reached for good; an action is
+        relevant if an effect may change a tracked fluent or if it observes a fluent
+        correlated with one; its precondition, its observation and the conditions of
+        those effects are then tracked too.
+        """
+        cached = self._relevance.get(reached)
+        if cached is not None:
+            return cached
+        tracked = self.goal_mask & ~reached
+        relevant: dict[int, None] = {}
+        changed = True
+        while changed:
+            changed = False
+            for index, action in enumerate(self.task.actions):
+                grown = tracked
+                hit = False
+                for effect in action.effects:
+                    if (effect.add | effect.delete) & tracked:
+                        hit = True
+                        grown |= atom_mask(effect.condition)
+                if action.observe is not None and self._wide.get(
+                        action.observe, 1 << action.observe) & tracked:
+                    hit = True
+                if hit:
+                    relevant[index] = None
+                    grown |= atom_mask(action.precondition)
+                    if action.observe is not None:
+                        grown |= 1 << action.observe
+                if grown != tracked:
+                    tracked = grown
+                    changed = True
+        result = (tracked | self.goal_mask, tuple(sorted(relevant)))
+        self._relevance[reached] = result
+        return result
+
+    def reached_for_good(self, and_mask: int, or_mask: int) -> int:
+        """Goal literals that hold in every world and that no action can undo."""
+        if self.goal_literals is None:
+            return 0
+        positive, negative = self.goal_literals
+        keep_true, keep_false = self._monotone
+        return (and_mask & positive & keep_true) | (~or_mask & negative & keep_false)
+
+    # -- compiling -------------------------------------------------------------------
+    def _compile(self, index: int, action: GroundAction) -> CompiledAction:
+        known: list[Effect] = []
+        by_group: dict[int, list[Effect]] = {}
+        reads = atom_mask(action.precondition)
+        for effect in action.effects:
+            add, delete = effect.add & self.known_mask, effect.delete & self.known_mask
+            if add | delete:
+                known.append((effect.condition, add, delete))
+            for group, mask in enumerate(self.group_masks):
+                add, delete = effect.add & mask, effect.delete & mask
+                if add | delete:
+                    by_group.setdefault(group, []).append((effect.condition, add, delete))
+            if (effect.add | effect.delete) & self.relevant:
+                reads |= atom_mask(effect.condition)
+        observe_group = -1
+        if action.observe is not None:
+            reads |= 1 << action.observe
+            observe_group = self.group_of.get(action.observe, -1)
+        return CompiledAction(index, action, literal_masks(action.precondition),
+                              tuple(known), tuple((g, tuple(e)) for g, e in by_group.items()),
+                              observe_group, reads)
+
+    # -- reading beliefs ---------------------------------------------------------------
+    def masks(self, belief: Belief) -> tuple[int, int]:
+        """``(true in every world, true in some world)`` as bit masks."""
+        known, groups = belief
+        every = some = known
+        stats = self._stats
+        for worlds in groups:
+            pair = stats.get(worlds)
+            if pair is None:
+                both = -1
+                either = 0
+                for world in worlds:
+                    both &= world
+                    either |= world
+                pair = stats[worlds] = (both, either)
+            every |= pair[0]
+            some |= pair[1]
+        return every, some
+
+    def worlds(self, belief: Belief) -> int:
+        """How many worlds the belief holds."""
+        count = 1
+        for worlds in belief[1]:
+            count *= len(worlds)
+        return count
+
+    def holds(self, condition: Condition, belief: Belief,
+              masks: tuple[int, int] | None = None) -> bool:
+        """True if ``condition`` holds in every world of ``belief``."""
+        every, some = masks or self.masks(belief)
+        literals = literal_masks(condition)
+        if literals is not None:
+            return every & literals[0] == literals[0] and not some & literals[1]
+        if condition[0] == "and":
+            return all(self.holds(part, belief, (every, some)) for part in condition[1])
+        known, groups = belief
+        reads = atom_mask(condition)
+        involved = [groups[g] for g, mask in enumerate(self.group_masks) if mask & reads]
+        for combo in itertools.product(*involved):
+            world = known
+            for part in combo:
+                world |= part
+            if not holds(condition, world):
+                return False
+        return True
+
+    def is_goal(self, belief: Belief, masks: tuple[int, int] | None = None) -> bool:
+        return self.holds(self.task.goal, belief, masks)
+
+    def applicable(self, action: CompiledAction, belief: Belief,
+                   masks: tuple[int, int]) -> bool:
+        if action.literals is not None:
+            positive, negative = action.literals
+            return masks[0] & positive == positive and not masks[1] & negative
+        return self.holds(action.action.precondition, belief, masks)
+
+    # -- changing beliefs ----------------------------------------------------------------
+    def canonical(self, belief: Belief, keep: int) -> Belief:
+        """Drop untracked fluents; re-project if a goal was just reached for good."""
+        known, groups = belief
+        reached = self.reached_for_good(*self.masks(belief))
+        tracked = self.relevance(reached)[0]
+        if tracked & keep != keep:
+            keep &= tracked
+            groups = tuple(frozenset(w & keep for w in ws) if self.group_masks[g] & ~keep
+                           else ws for g, ws in enumerate(groups))
+        return known & keep, groups
+
+    def apply(self, action: CompiledAction, belief: Belief, keep: int) -> Belief:
+        """The belief after a non-sensing action (effects apply per world)."""
+        known, groups = belief
+        add = delete = 0
+        for condition, plus, minus in action.known_effects:
+            if condition[0] == "true" or holds(condition, known):
+                add |= plus
+                delete |= minus
+        if action.group_effects:
+            changed = list(groups)
+            for group, effects in action.group_effects:
+                changed[group] = frozenset(
+                    _apply_world(effects, known, world) & keep for world in groups[group])
+            groups = tuple(changed)
+        return self.canonical((((known & ~delete) | add) & keep, groups), keep)
+
+    def split(self, action: CompiledAction, belief: Belief,
+              keep: int) -> tuple[Belief | None, Belief | None]:
+        """The beliefs after sensing: worlds where the observed fluent is true / false.
+
+        Either side is ``None`` when no world of the belief gives that observation.
+        """
+        known, groups = belief
+        bit = 1 << int(action.action.observe)  # type: ignore[arg-type]
+        if action.observe_group < 0:
+            sides: tuple[Belief | None, Belief | None] = (
+                (belief, None) if known & bit else (None, belief))
+        else:
+            worlds = groups[action.observe_group]
+            yes = frozenset(w for w in worlds if w & bit)
+            no = worlds - yes
+            sides = tuple(_replace(belief, action.observe_group, part) if part else None
+                          for part in (yes, no))  # type: ignore[assignment]
+        if not action.known_effects and not action.group_effects:
+            return tuple(None if side is None else self.canonical(side, keep)
+                         for side in sides)  # type: ignore[return-value]
+        return tuple(None if side is None else self.apply(action, side, keep)
+                     for side in sides)  # type: ignore[return-value]
+
+    def successors(self, belief: Belief) -> list[tuple[int, tuple[Belief, ...]]]:
+        """Every useful ``(action index, children)``: one child, or two for sensing.
+
+        Only relevant, applicable actions; an action that changes nothing tracked, or a
+        sensing action whose outcome is already known, is left out.
+        """
+        masks = self.masks(belief)
+        keep, relevant = self.relevance(self.reached_for_good(*masks))
+        out = []
+        for index in relevant:
+            action = self.compiled[index]
+            if not self.applicable(action, belief, masks):
+                continue
+            if action.action.observe is not None:
+                yes, no = self.split(action, belief, keep)
+                if yes is not None and no is not None:
+                    out.append((index, (yes, no)))
+            else:
+                after = self.apply(action, belief, keep)
+                if after != belief:
+                    out.append((index, (after,)))
+        return out
+
+    def keep(self, belief: Belief) -> int:
+        """The fluents tracked in ``belief``."""
+        return self.relevance(self.reached_for_good(*self.masks(belief)))[0]
+
+
+def atom_mask_all(conditions: list[Condition]) -> int:
+    mask = 0
+    for condition in conditions:
+        mask |= atom_mask(condition)
+    return mask
+
+
+def _apply_world(effects: tuple[Effect, ...], known: int, world: int) -> int:
+    add = delete = 0
+    full = known | world
+    for condition, plus, minus in effects:
+        if condition[0] == "true" or holds(condition, full):
+            add |= plus
+            delete |= minus
+    return (world & ~delete) | add
+
+
+def _replace(belief: Belief, group: int, worlds: frozenset[int]) -> Belief:
+    known, groups = belief
+    return known, (*groups[:group], worlds, *groups[group + 1:])
