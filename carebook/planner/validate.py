@@ -5,6 +5,13 @@ action it reaches is applicable in that world, every sensing node observes the f
 action senses, and execution ends at ``goal`` with the goal true (Hoffmann & Brafman
 2005).  The validator shares only grounding with the planner, not its search, so tests use
 it as an independent check on every plan they produce.
+
+Past a few thousand worlds (M medications are ``4^M``) simulating world by world is out
+of reach; ``method="beliefs"`` then runs the plan on factored belief states instead
+(:mod:`carebook.planner.belief`): each node is checked once per distinct belief that
+reaches it, applicability and the goal in every world at once.  It is exact for plans
+whose actions read only fluents the belief tracks -- all of carebook's own plans; a plan
+with a step that reads an untracked fluent is reported, not guessed.
 """
 
 from __future__ import annotations
@@ -12,8 +19,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from carebook.pddl import Domain, Problem
+from carebook.planner.belief import BeliefSpace
 from carebook.planner.graph import GOAL, PlanGraph
 from carebook.planner.grounding import GroundTask, apply_effects, ground, holds
+
+#: ``method="auto"`` simulates world by world up to this many initial worlds
+EXPLICIT_WORLDS = 4096
 
 
 @dataclass
@@ -23,13 +34,15 @@ class Validation:
     valid: bool
     worlds: int
     problems: list[str] = field(default_factory=list)
+    method: str = "worlds"
 
     def __bool__(self) -> bool:
         return self.valid
 
 
 def validate(graph: PlanGraph, domain: Domain, problem: Problem,
-             task: GroundTask | None = None, max_problems: int = 10) -> Validation:
+             task: GroundTask | None = None, max_problems: int = 10,
+             method: str = "auto") -> Validation:
     """Check ``graph`` against ``domain``/``problem`` in every initial world.
 
     Parameters
@@ -42,10 +55,28 @@ def validate(graph: PlanGraph, domain: Domain, problem: Problem,
         The grounded task, if already at hand.
     max_problems
         Stop collecting after this many problems.
+    method
+        ``"worlds"`` (one simulation per initial world), ``"beliefs"`` (factored belief
+        states) or ``"auto"``: worlds up to :data:`EXPLICIT_WORLDS` initial worlds.
+
+    Returns
+    -------
+    Validation
+        ``valid``, the number of initial worlds covered, the problems found and the
+        method used.
     """
+    if method not in ("auto", "worlds", "beliefs"):
+        raise ValueError(f"method must be auto, worlds or beliefs, got {method!r}")
     if not graph.solved or graph.root is None:
         return Validation(False, 0, [f"plan status is {graph.status}, not solved"])
     task = task or ground(domain, problem)
+    loop = _find_loop(graph)
+    if loop is not None:
+        return Validation(False, 0, [f"{loop}: the plan loops without reaching the goal"])
+    if method != "worlds":
+        space = BeliefSpace(task)
+        if method == "beliefs" or space.worlds(space.initial) > EXPLICIT_WORLDS:
+            return _validate_beliefs(graph, space, max_problems)
     by_name = {action.name: action for action in task.actions}
     problems: list[str] = []
     for number, world in enumerate(task.initial_worlds):
@@ -55,7 +86,7 @@ def validate(graph: PlanGraph, domain: Domain, problem: Problem,
             problems.append(f"initial world {number} ({facts}): {trouble}")
             if len(problems) >= max_problems:
                 break
-    return Validation(not problems, len(task.initial_worlds), problems)
+    return Validation(not problems, len(task.initial_worlds), problems, "worlds")
 
 
 def _run(graph: PlanGraph, task: GroundTask, by_name: dict, world: int) -> str | None:
@@ -83,3 +114,80 @@ def _run(graph: PlanGraph, task: GroundTask, by_name: dict, world: int) -> str |
             world = apply_effects(action, world)
             node_id = node.next
     return "the plan loops without reaching the goal"
+
+
+def _find_loop(graph: PlanGraph) -> str | None:
+    """The id of a node on a cycle of the plan graph, if it has one."""
+    state: dict[str, int] = {}  # 1 on the current path, 2 finished
+    for start in graph.nodes:
+        if start in state:
+            continue
+        stack = [(start, iter(graph.nodes[start].successors()))]
+        state[start] = 1
+        while stack:
+            node_id, children = stack[-1]
+            for _, child in children:
+                if child == GOAL or child not in graph.nodes:
+                    continue
+                if state.get(child) == 1:
+                    return child
+                if child not in state:
+                    state[child] = 1
+                    stack.append((child, iter(graph.nodes[child].successors())))
+                    break
+            else:
+                state[node_id] = 2
+                stack.pop()
+    return None
+
+
+def _validate_beliefs(graph: PlanGraph, space: BeliefSpace, max_problems: int) -> Validation:
+    """Run the plan on factored beliefs: each (node, belief) pair is checked once."""
+    task = space.task
+    by_name = {action.name: number for number, action in enumerate(task.actions)}
+    problems: list[str] = []
+    if space.contradictory:
+        return Validation(True, 0, [], "beliefs")
+    seen: set[tuple[str, object]] = set()
+    stack = [(str(graph.root), space.initial)]
+    while stack and len(problems) < max_problems:
+        node_id, belief = stack.pop()
+        if (node_id, belief) in seen:
+            continue
+        seen.add((node_id, belief))
+        if node_id == GOAL:
+            if not space.is_goal(belief):
+                problems.append("reaches 'goal' but the goal is false in some world")
+            continue
+        node = graph.nodes.get(node_id)
+        if node is None:
+            problems.append(f"successor {node_id!r} is not a node of the plan")
+            continue
+        number = by_name.get(node.action)
+        if number is None:
+            problems.append(f"{node.id}: '{node.action}' is not an action of the task")
+            continue
+        action = space.compiled[number]
+        keep = space.keep(belief)
+        if action.reads & ~keep:
+            untracked = ", ".join(task.atoms[i] for i in range(len(task.atoms))
+                                  if action.reads & ~keep >> i & 1)
+            problems.append(f"{node.id}: '{node.action}' reads fluents the belief simulation "
+                            f"does not track ({untracked}); use method='worlds'")
+            continue
+        if not space.holds(action.action.precondition, belief):
+            problems.append(f"{node.id}: '{node.action}' is not applicable in every world")
+            continue
+        if node.is_sensing:
+            if action.action.observe is None or task.atom_name(
+                    action.action.observe) != node.observe:
+                problems.append(f"{node.id}: '{node.action}' does not observe ({node.observe})")
+                continue
+            yes, no = space.split(action, belief, keep)
+            stack.extend((str(child), side) for child, side in
+                         ((node.false, no), (node.true, yes)) if side is not None)
+        elif action.action.is_sensing:
+            problems.append(f"{node.id}: sensing action '{node.action}' has a single successor")
+        else:
+            stack.append((str(node.next), space.apply(action, belief, keep)))
+    return Validation(not problems, space.worlds(space.initial), problems, "beliefs")

@@ -1,0 +1,167 @@
+"""``carebook bench planner`` — the contingent planner on growing care protocols.
+
+For each family of :mod:`carebook.planner.families` and each size: planning seconds in
+process (grounding included), the same instance timed as a whole ``python`` process
+(start-up, parsing, planning and validation), plan-graph nodes, the leaves the same plan
+has as a tree, expanded beliefs, and the validation verdict -- every plan is validated
+(:func:`carebook.planner.validate`, world by world when small, on factored beliefs
+otherwise).  Then both baseline protocols, median of repeated runs in process.
+
+Targets (issue 3; benchmarks, never timed tests): find-person 40 ≤ 0.5 s and 80 ≤ 3 s;
+medications 8 ≤ 1 s and 12 ≤ 3 s, whole process; each baseline protocol ≤ 20 ms.
+
+Where the time goes (cProfile, ``--profile``; see ``docs`` below)
+-----------------------------------------------------------------
+{profile_note}
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import io
+import json
+import pstats
+import statistics
+import subprocess
+import sys
+import time
+
+from carebook import pddl_path
+from carebook.pddl import load_domain, load_problem
+from carebook.planner import PlannerOptions, plan, validate
+from carebook.planner.families import FAMILIES
+
+PROFILE_NOTE = """\
+Measured on the issue's machine class (2 cores), ``--profile`` on find-person 80 and
+medications 40:
+
+* find-person (one group of N worlds, 4N ground actions): most of the time is the
+  relaxed-plan heuristic (``RelaxedPlanHeuristic._cost``: a Dijkstra over ~4N relaxed
+  rules per evaluated belief), then successor generation (``BeliefSpace.successors``:
+  the applicability test of every relevant action, two mask operations each) and the
+  group updates of ``move`` (a frozenset of N worlds rebuilt per step).  Grounding the
+  N^2 ``move`` bindings is a few percent.
+* medications (2M groups, 6M actions): the heuristic again, now because every
+  belief has ~M useful actions and each child gets an ``h_add`` evaluation of O(M)
+  rules -- O(M^2) per expansion, O(M^3) for the plan; relevance fixpoints are cached
+  per set of goals reached for good and cost little.
+* Process start-up (interpreter, lark grammar, imports) is about 0.3 s of every
+  whole-process figure.
+"""
+__doc__ = __doc__.format(profile_note=PROFILE_NOTE)
+
+HELP = "time the contingent planner on generated care-protocol families and the baselines"
+PROTOCOLS = ("medication", "wandering")
+PROTOCOL_RUNS = 20
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--family", action="append", choices=sorted(FAMILIES),
+                        help="family to run (repeatable; default: all three)")
+    parser.add_argument("--sizes", default="5,10,20,40,80",
+                        help="comma-separated sizes (default 5,10,20,40,80)")
+    parser.add_argument("--time-limit", type=float, default=60.0, metavar="S",
+                        help="planning time limit per instance (default 60 s)")
+    parser.add_argument("--json", action="store_true", help="print the figures as JSON")
+    parser.add_argument("--no-process", action="store_true",
+                        help="skip the whole-process timing of each instance")
+    parser.add_argument("--profile", action="store_true",
+                        help="also print a cProfile summary of the largest instance")
+
+
+def solve(family: str, size: int, time_limit: float = 60.0) -> dict:
+    """Plan and validate one instance; the figures as a dict."""
+    started = time.perf_counter()
+    domain, problem = FAMILIES[family].instance(size)
+    graph = plan(domain, problem, PlannerOptions(time_limit=time_limit))
+    seconds = time.perf_counter() - started
+    row = {"family": family, "size": size, "status": graph.status,
+           "seconds": round(seconds, 4), "nodes": len(graph),
+           "tree_leaves": graph.tree_leaves() if graph.solved else None,
+           "expanded": graph.stats.get("expanded"), "valid": None, "validated_by": None}
+    if graph.solved:
+        verdict = validate(graph, domain, problem)
+        row["valid"], row["validated_by"] = verdict.valid, verdict.method
+    return row
+
+
+def process_seconds(family: str, size: int, time_limit: float) -> float:
+    """Wall time of a fresh interpreter that imports carebook, plans and validates."""
+    code = ("from carebook.bench.planner import solve; "
+            f"solve({family!r}, {size}, {time_limit})")
+    started = time.perf_counter()
+    subprocess.run([sys.executable, "-c", code], check=True)
+    return time.perf_counter() - started
+
+
+def protocol_figures() -> list[dict]:
+    """Both baseline protocols: median planning time over repeated runs, in process."""
+    rows = []
+    for name in PROTOCOLS:
+        domain = load_domain(pddl_path(name, "domain.pddl"))
+        problem = load_problem(pddl_path(name, "problem.pddl"), domain=domain)
+        times = []
+        for _ in range(PROTOCOL_RUNS):
+            started = time.perf_counter()
+            graph = plan(domain, problem)
+            times.append(time.perf_counter() - started)
+        rows.append({"protocol": name, "status": graph.status,
+                     "median_ms": round(1000 * statistics.median(times), 3),
+                     "nodes": len(graph), "tree_leaves": graph.tree_leaves(),
+                     "valid": validate(graph, domain, problem).valid})
+    return rows
+
+
+def profile(family: str, size: int, time_limit: float, top: int = 12) -> str:
+    profiler = cProfile.Profile()
+    profiler.runcall(solve, family, size, time_limit)
+    out = io.StringIO()
+    pstats.Stats(profiler, stream=out).sort_stats("tottime").print_stats(top)
+    return out.getvalue()
+
+
+def run(args: argparse.Namespace) -> int:
+    families = args.family or sorted(FAMILIES)
+    try:
+        sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
+    except ValueError:
+        print(f"carebook: error: --sizes must be integers, got {args.sizes!r}",
+              file=sys.stderr)
+        return 2
+    rows = []
+    for family in families:
+        for size in sizes:
+            row = solve(family, size, args.time_limit)
+            if not args.no_process and row["status"] == "solved":
+                row["process_seconds"] = round(
+                    process_seconds(family, size, args.time_limit), 3)
+            rows.append(row)
+            if not args.json:
+                print(_format_row(row), flush=True)
+    protocols = protocol_figures()
+    if args.json:
+        print(json.dumps({"families": rows, "protocols": protocols}, indent=2))
+    else:
+        print()
+        for row in protocols:
+            print(f"{row['protocol']:<12} {row['status']}  {row['median_ms']:.2f} ms "
+                  f"(median of {PROTOCOL_RUNS}, in process)  nodes {row['nodes']}  "
+                  f"tree leaves {row['tree_leaves']}  "
+                  f"{'valid' if row['valid'] else 'NOT VALID'}")
+        print("\nevery solved plan above was validated in every initial world "
+              "(world by world, or on factored beliefs when there are too many)")
+    if args.profile:
+        print(profile(families[-1], max(sizes), args.time_limit))
+    ok = all(r["valid"] is not False for r in rows) and all(r["valid"] for r in protocols)
+    return 0 if ok else 1
+
+
+def _format_row(row: dict) -> str:
+    process = row.get("process_seconds")
+    leaves = row["tree_leaves"]
+    verdict = {True: f"valid ({row['validated_by']})", False: "NOT VALID", None: "-"}
+    return (f"{row['family']:<12} {row['size']:>4}  {row['status']:<10} "
+            f"{row['seconds']:>8.3f} s  process {process if process is not None else '-':>7} s"
+            f"  nodes {row['nodes']:>5}  tree leaves {leaves if leaves is not None else '-'}"
+            f"  expanded {row['expanded']}  {verdict[row['valid']]}")
