@@ -16,8 +16,10 @@ from collections.abc import Sequence
 
 from carebook.errors import CarebookError
 
-#: Subcommand name -> module under carebook.commands; listed only if the module exists.
-COMMANDS = ("demo", "plan", "home", "customize", "customise", "protocols", "history", "bench")
+#: Subcommands, each a module under carebook.commands; listed only if the module exists.
+COMMANDS = ("demo", "plan", "home", "customize", "protocols", "bench")
+#: Other names a subcommand answers to.
+ALIASES = {"customize": ["customise"]}
 
 
 def _available(package: str, names: Sequence[str]) -> list[str]:
@@ -34,7 +36,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub.required = True
     for name in _available("carebook.commands", COMMANDS):
         module = importlib.import_module(f"carebook.commands.{name}")
-        command = sub.add_parser(name, help=module.HELP, description=module.HELP)
+        command = sub.add_parser(name, help=module.HELP, description=module.HELP,
+                                 aliases=ALIASES.get(name, []))
         module.add_arguments(command)
         command.set_defaults(_run=module.run)
     return parser

@@ -1,4 +1,4 @@
-"""``carebook customise`` / ``history`` / ``protocols``: exit codes, roles, and
+"""``carebook customize`` / ``protocols``: exit codes, roles, and
 adversarial answers that change nothing."""
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ def test_customise_saves_and_prints_the_diff_and_plan(capsys, tmp_path):
     assert "saved as version 1" in out
     assert "New: if the person cannot find the bottle, the robot looks for" in out
     assert "The robot shows the person where the medication bottle is." in out
-    code, out, _ = run(capsys, "history", "medication", "--store", store)
+    code, out, _ = run(capsys, "protocols", "history", "medication", "--store", store)
     assert code == 0 and "v1" in out and "baseline" in out
 
 
@@ -64,7 +64,8 @@ def test_roles_at_the_cli(capsys, tmp_path):
                        store, "--role", "read")
     assert code == 2 and "'read' role may not change a care protocol" in err
     assert not store.exists()
-    code, _, err = run(capsys, "history", "medication", "--revert", "0", "--store", store)
+    code, _, err = run(capsys, "protocols", "revert", "medication", "0", "--store", store,
+                       "--role", "read")
     assert code == 2 and "needs write access" in err
 
 

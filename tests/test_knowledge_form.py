@@ -87,7 +87,7 @@ def test_drawing_highlights_the_added_steps(tmp_path):
 
 def test_knowledge_imports_without_widgets_or_matplotlib():
     code = ("import sys; import carebook.knowledge.customise, carebook.knowledge.store, "
-            "carebook.knowledge.diagnosis, carebook.commands.customise; "
+            "carebook.knowledge.diagnosis, carebook.commands.customize; "
             "bad = [m for m in ('ipywidgets', 'matplotlib') if m in sys.modules]; "
             "print(bad); raise SystemExit(1 if bad else 0)")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,

@@ -1,16 +1,17 @@
 """``carebook protocols history|diff|revert PROTOCOL ...`` -- the protocol store.
 
-The same actions as ``carebook history`` (:mod:`carebook.commands.history`), as
-sub-commands: ``protocols history medication``, ``protocols diff medication 1 2``,
-``protocols revert medication 1``.
+``protocols history medication``, ``protocols diff medication 1 2`` (0 is the baseline),
+``protocols revert medication 1``.  Every role may look (*read*); reverting changes the
+protocol and needs *write* (seed 000, "Task Layer").  Reverting makes a new version, so
+nothing is lost.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 
-from carebook.commands import history
-from carebook.commands.customise import PROTOCOLS, add_store_arguments
+from carebook.commands.customize import PROTOCOLS, add_store_arguments
 
 HELP = "the saved versions of care protocols: history, diff, revert"
 
@@ -34,7 +35,42 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     if args.action == "diff":
-        return history.show_diff(args, args.old, args.new)
+        return show_diff(args, args.old, args.new)
     if args.action == "revert":
-        return history.revert(args, args.number)
-    return history.show_history(args)
+        return revert(args, args.number)
+    return show_history(args)
+
+
+def _store(args: argparse.Namespace):
+    from carebook.knowledge.store import ProtocolStore
+
+    return ProtocolStore(args.store)
+
+
+def show_history(args: argparse.Namespace) -> int:
+    versions = _store(args).history(args.protocol, args.role)
+    if args.json:
+        print(json.dumps([{"version": v.number, "time": v.time, "role": v.role,
+                           "reverts": v.reverts, "changes": list(v.changes)}
+                          for v in versions], indent=2))
+        return 0
+    for version in versions:
+        print(version.summary())
+    return 0
+
+
+def show_diff(args: argparse.Namespace, old: int, new: int) -> int:
+    diff = _store(args).diff(args.protocol, old, new, args.role)
+    if args.json:
+        print(json.dumps({"old": old, "new": new, "lines": list(diff.lines),
+                          "domain": diff.domain}, indent=2))
+    else:
+        print(diff.text(), end="")
+    return 0
+
+
+def revert(args: argparse.Namespace, number: int) -> int:
+    version = _store(args).revert(args.protocol, number, args.role)
+    print(f"== {args.protocol}: version {version.number} reverts to version {number}")
+    print("\n".join(version.changes) or "No change to the plan.")
+    return 0
