@@ -90,3 +90,49 @@ def test_demo_writes_plans_and_figures(capsys, tmp_path):
     drawn = {umsgpack.unpackb(base64.b64decode(b)).get("path", "") for b in blobs}
     bodies = {path.split("/")[3] for path in drawn if path.startswith("/meshcat/home/")}
     assert {"robot", "person", "pill_box", "kitchen_table", "high_shelf"} <= bodies
+
+
+def test_plan_cff_format_and_reading_it_back(capsys, tmp_path):
+    domain, problem = (pddl_path("wandering", f) for f in ("domain.pddl", "problem.pddl"))
+    code, out, _ = run(capsys, "plan", domain, problem, "--format", "cff")
+    assert code == 0 and out.startswith("ff: found plan as follows\n")
+    assert "  0||0 --- NOTIFY WANDERING_ROBOT_MSG --- SON: 1||0" in out
+    plan_file = tmp_path / "plan.cff"
+    plan_file.write_text(out)
+    code, again, _ = run(capsys, "plan", "--from-cff", plan_file, domain, problem, "--json")
+    assert code == 0 and json.loads(again)["root"] == "n0"
+    code, plain, _ = run(capsys, "plan", "--from-cff", plan_file, domain, problem,
+                         "--format", "plain")
+    assert code == 0 and "pre-recorded video" in plain
+
+
+def test_invalid_cff_plan_exits_1_and_says_why(capsys, tmp_path):
+    domain, problem = (pddl_path("wandering", f) for f in ("domain.pddl", "problem.pddl"))
+    plan_file = tmp_path / "plan.cff"
+    plan_file.write_text("ff: found plan as follows\n"
+                         "  0||0 --- CHECK_SENSOR_ON DOOR_AFTER_REQUEST --- "
+                         "TRUESON: 1||-1 --- FALSESON: 1||-1\n")
+    code, _, err = run(capsys, "plan", "--from-cff", plan_file, domain, problem)
+    assert code == 1 and "not valid" in err and "not applicable" in err
+
+
+def test_unreadable_cff_plan_exits_2(capsys, tmp_path):
+    domain, problem = (pddl_path("wandering", f) for f in ("domain.pddl", "problem.pddl"))
+    plan_file = tmp_path / "plan.cff"
+    plan_file.write_text("ff: found plan as follows\n  0||0 --- FLY --- SON: 1||-1\n")
+    code, _, err = run(capsys, "plan", "--from-cff", plan_file, domain, problem)
+    assert code == 2 and f"{plan_file}:2:" in err and "Traceback" not in err
+    code, _, err = run(capsys, "plan", "--from-cff", tmp_path / "missing.cff", domain, problem)
+    assert code == 2 and "missing.cff" in err
+
+
+def test_bench_planner_prints_validated_figures(capsys):
+    code, out, _ = run(capsys, "bench", "planner", "--family", "medications", "--sizes", "2,3",
+                       "--no-process", "--json")
+    assert code == 0
+    data = json.loads(out)
+    rows = data["families"]
+    assert [r["size"] for r in rows] == [2, 3]
+    assert all(r["status"] == "solved" and r["valid"] for r in rows)
+    assert [r["tree_leaves"] for r in rows] == [9, 27]
+    assert {p["protocol"] for p in data["protocols"]} == {"medication", "wandering"}

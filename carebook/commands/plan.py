@@ -1,4 +1,9 @@
-"""``carebook plan DOMAIN PROBLEM`` — plan a care protocol and show the plan."""
+"""``carebook plan DOMAIN PROBLEM`` — plan a care protocol and show the plan.
+
+``--format cff`` prints Contingent-FF's layered plan text (what ROSPlan's CFF plan
+parser reads); ``--from-cff PLANFILE`` reads such a plan instead of planning, validates
+it against DOMAIN and PROBLEM, and shows, draws or explains it like a plan of carebook's.
+"""
 
 from __future__ import annotations
 
@@ -7,35 +12,59 @@ import json
 import sys
 from pathlib import Path
 
+from carebook.errors import CarebookError
 from carebook.pddl import load_domain, load_problem
-from carebook.planner import PlanGraph, PlannerOptions, plan
+from carebook.planner import PlanGraph, PlannerOptions, ground, plan, validate
+from carebook.planner.cff import read_cff, write_cff
 from carebook.planner.wording import as_plain, as_text
 
 HELP = "plan a contingent care protocol (PDDL domain + problem) and print the plan"
-FORMATS = ("text", "plain")
+FORMATS = ("text", "plain", "cff")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("domain", type=Path, help="the PDDL domain file")
     parser.add_argument("problem", type=Path, help="the PDDL problem file")
     parser.add_argument("--format", choices=FORMATS, default="text",
-                        help="text: indented tree; plain: numbered steps for a caregiver")
+                        help="text: indented tree; plain: numbered steps for a caregiver; "
+                             "cff: Contingent-FF's layered plan format")
     parser.add_argument("--json", action="store_true",
                         help="print the plan graph as JSON instead")
     parser.add_argument("--figure", type=Path, metavar="FILE",
                         help="also draw the plan to FILE (.svg, .png or .pdf)")
     parser.add_argument("--time-limit", type=float, default=60.0, metavar="S",
                         help="give up after S seconds (default 60)")
+    parser.add_argument("--from-cff", type=Path, metavar="PLANFILE",
+                        help="read a Contingent-FF plan from PLANFILE instead of planning, "
+                             "and validate it")
 
 
 def run(args: argparse.Namespace) -> int:
     domain = load_domain(args.domain)
     problem = load_problem(args.problem, domain=domain)
-    graph = plan(domain, problem, PlannerOptions(time_limit=args.time_limit))
+    if args.from_cff is not None:
+        try:
+            text = args.from_cff.read_text(encoding="utf-8")
+        except OSError as error:
+            raise CarebookError(f"cannot read {args.from_cff}: {error.strerror}") from error
+        graph = read_cff(text, ground(domain, problem), str(args.from_cff))
+        verdict = validate(graph, domain, problem)
+        if not verdict:
+            print(f"The plan in {args.from_cff} is not valid:", file=sys.stderr)
+            for trouble in verdict.problems:
+                print(f"  {trouble}", file=sys.stderr)
+            return 1
+    else:
+        graph = plan(domain, problem, PlannerOptions(time_limit=args.time_limit))
     if args.json:
         print(json.dumps(graph.to_json(), indent=2))
     elif graph.solved:
-        print(as_plain(graph, domain) if args.format == "plain" else as_text(graph))
+        if args.format == "plain":
+            print(as_plain(graph, domain))
+        elif args.format == "cff":
+            print(write_cff(graph), end="")
+        else:
+            print(as_text(graph))
     if not graph.solved:
         print(unsolved_sentence(graph), file=sys.stderr if args.json else sys.stdout)
         return 1

@@ -401,6 +401,24 @@ class BeliefSpace:
                     out.append((index, (after,)))
         return out
 
+    def reads(self, action: CompiledAction, belief: Belief) -> int:
+        """The fluents ``action`` reads in ``belief``.
+
+        Effects that can only change untracked fluents, or goal facts reached for good
+        (which no action can undo), are left out: they change nothing that matters.
+        """
+        masks = self.masks(belief)
+        reached = self.reached_for_good(*masks)
+        keep = self.relevance(reached)[0] & ~reached
+        ground_action = action.action
+        mask = atom_mask(ground_action.precondition)
+        if ground_action.observe is not None:
+            mask |= 1 << ground_action.observe
+        for effect in ground_action.effects:
+            if (effect.add | effect.delete) & keep:
+                mask |= atom_mask(effect.condition)
+        return mask
+
     def keep(self, belief: Belief) -> int:
         """The fluents tracked in ``belief``."""
         return self.relevance(self.reached_for_good(*self.masks(belief)))[0]

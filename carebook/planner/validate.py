@@ -169,9 +169,10 @@ def _validate_beliefs(graph: PlanGraph, space: BeliefSpace, max_problems: int) -
             continue
         action = space.compiled[number]
         keep = space.keep(belief)
-        if action.reads & ~keep:
+        untracked_mask = space.reads(action, belief) & ~keep
+        if untracked_mask:
             untracked = ", ".join(task.atoms[i] for i in range(len(task.atoms))
-                                  if action.reads & ~keep >> i & 1)
+                                  if untracked_mask >> i & 1)
             problems.append(f"{node.id}: '{node.action}' reads fluents the belief simulation "
                             f"does not track ({untracked}); use method='worlds'")
             continue
