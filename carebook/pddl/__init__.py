@@ -31,3 +31,11 @@ __all__ = [
     "load_domain", "load_problem", "parse_domain", "parse_problem", "write_domain", "write_formula",
     "write_problem",
 ]
+
+
+def __getattr__(name: str):  # lazy: importing carebook.pddl never imports unified_planning
+    if name in ("to_unified_planning", "to_contingent_plan"):
+        from carebook.pddl import unified
+
+        return getattr(unified, name)
+    raise AttributeError(f"module 'carebook.pddl' has no attribute {name!r}")
