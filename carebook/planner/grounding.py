@@ -292,20 +292,29 @@ def initial_worlds_of(
     evaluated three-valued, so a ``oneof`` over n fluents costs n worlds, not ``2^n``.
     """
     assigned_base = ~sum(1 << a for a in unknown)
-    watch: dict[int, list[tuple[str, list[Condition]]]] = {}
-    for kind, parts in constraints:
-        atoms = {a for part in parts for a in condition_atoms(part)}
+    compiled = [(kind, parts, _plain_atoms(parts)) for kind, parts in constraints]
+    watch: dict[int, list[tuple[str, list[Condition], int | None]]] = {}
+    for constraint in compiled:
+        atoms = {a for part in constraint[1] for a in condition_atoms(part)}
         for atom in sorted(atoms):
-            watch.setdefault(atom, []).append((kind, parts))
+            watch.setdefault(atom, []).append(constraint)
 
-    def possible(kind: str, parts: list[Condition], world: int, assigned: int) -> bool:
+    def possible(constraint: tuple[str, list[Condition], int | None], world: int,
+                 assigned: int) -> bool:
+        kind, parts, atoms = constraint
+        if atoms is not None:  # the usual case, in O(1): bit counts
+            true = (world & assigned & atoms).bit_count()
+            open_ = atoms & ~assigned
+            if kind == "oneof":
+                return true <= 1 and (true == 1 or open_ != 0)
+            return true >= 1 or open_ != 0
         values = [_holds3(part, world, assigned) for part in parts]
         true = values.count(True)
         if kind == "oneof":
             return true <= 1 and (true == 1 or None in values)
         return true >= 1 or None in values
 
-    if not all(possible(kind, parts, base, assigned_base) for kind, parts in constraints):
+    if not all(possible(constraint, base, assigned_base) for constraint in compiled):
         return
 
     def extend(position: int, world: int, assigned: int) -> Iterator[int]:
@@ -316,10 +325,20 @@ def initial_worlds_of(
         now = assigned | 1 << atom
         for value in (0, 1):
             candidate = world | (value << atom)
-            if all(possible(kind, parts, candidate, now) for kind, parts in watch.get(atom, ())):
+            if all(possible(constraint, candidate, now) for constraint in watch.get(atom, ())):
                 yield from extend(position + 1, candidate, now)
 
     yield from extend(0, base, assigned_base)
+
+
+def _plain_atoms(parts: list[Condition]) -> int | None:
+    """The mask of the parts if every part is a distinct plain atom, else None."""
+    mask = 0
+    for part in parts:
+        if part[0] != "atom" or mask >> part[1] & 1:
+            return None
+        mask |= 1 << part[1]
+    return mask
 
 
 def _holds3(condition: Condition, world: int, assigned: int) -> bool | None:

@@ -55,14 +55,111 @@ def _dnf(condition: Condition, negate: bool = False) -> list[tuple[int, ...]] | 
     return out
 
 
+Rule = tuple[int, tuple[int, ...], tuple[int, ...]]  # (cost, needed literals, given literals)
+
+
+class _Relaxation:
+    """``h_add`` (Bonet & Geffner 2001) over a fixed set of rules, to one goal literal."""
+
+    def __init__(self, rules: list[Rule], goal_literal: int, atoms: int) -> None:
+        self.rules = rules
+        self.goal_literal = goal_literal
+        self.atoms = atoms  # the fluents whose literals this relaxation reads
+        self.needs = [len(set(pre)) for _, pre, _ in rules]
+        self.by_literal: dict[int, list[int]] = {}
+        for number, (_, pre, _) in enumerate(rules):
+            for literal in set(pre):
+                self.by_literal.setdefault(literal, []).append(number)
+        self.free_rules = [n for n, need in enumerate(self.needs) if need == 0]
+        self.cache: dict[tuple[int, int, int, bool], float] = {}
+
+    def value(self, every: int, some: int, keep: int, knowledge: bool,
+              changeable: tuple[int, int]) -> float:
+        """The cost of the goal literal in a belief (``every``/``some``/``keep`` masks).
+
+        ``knowledge``: start from what holds in every world (else from what holds in
+        some); ``changeable`` = (fluents some action deletes, fluents some action adds).
+        """
+        mask = self.atoms
+        key = (every & mask, some & mask, keep & mask, knowledge)
+        cached = self.cache.get(key)
+        if cached is not None:
+            return cached
+        deleted, added = changeable
+        literals: list[int] = []
+        blocked: set[int] = set()  # no world can ever reach it: false now, nothing adds it
+        for atom in bits(mask):
+            bit = 1 << atom
+            if not keep & bit:
+                if not knowledge:
+                    literals += (2 * atom, 2 * atom + 1)
+                continue
+            if every & bit and not deleted & bit:
+                blocked.add(2 * atom + 1)
+            elif not some & bit and not added & bit:
+                blocked.add(2 * atom)
+            if knowledge:
+                if every & bit:
+                    literals.append(2 * atom)
+                elif not some & bit:
+                    literals.append(2 * atom + 1)
+            else:
+                if some & bit:
+                    literals.append(2 * atom)
+                if not every & bit:
+                    literals.append(2 * atom + 1)
+        value = self.cache[key] = self._cost(literals, blocked)
+        return value
+
+    def _cost(self, literals: list[int], blocked: set[int]) -> float:
+        rules, by_literal = self.rules, self.by_literal
+        waiting = list(self.needs)
+        paid = [0] * len(rules)
+        best: dict[int, float] = dict.fromkeys(literals, 0)
+        queue = [(0, literal) for literal in literals]
+        for number in self.free_rules:
+            cost, _, effects = rules[number]
+            for effect in effects:
+                if cost < best.get(effect, INFINITY) and effect not in blocked:
+                    best[effect] = cost
+                    queue.append((cost, effect))
+        heapq.heapify(queue)
+        done = set()
+        goal = self.goal_literal
+        while queue:
+            cost, literal = heapq.heappop(queue)
+            if literal in done:
+                continue
+            if literal == goal:
+                return cost
+            done.add(literal)
+            for number in by_literal.get(literal, ()):
+                paid[number] += cost
+                waiting[number] -= 1
+                if waiting[number] == 0:
+                    step, _, effects = rules[number]
+                    total = paid[number] + step
+                    for effect in effects:
+                        if total < best.get(effect, INFINITY) and effect not in blocked:
+                            best[effect] = total
+                            heapq.heappush(queue, (total, effect))
+        return INFINITY
+
+
 class RelaxedPlanHeuristic:
-    """``h_add`` over knowledge literals, with a possibility-level dead-end test."""
+    """``h_add`` over knowledge literals, with a possibility-level dead-end test.
+
+    When the goal is a conjunction, the relaxation splits into *components* -- literals
+    linked by some rule -- and ``h_add`` of the goal is the sum over components of the
+    cost of their goal literals.  Each component's cost is cached by the literals that
+    hold in it, so a step that changes one medication re-computes one medication.
+    """
 
     def __init__(self, space: BeliefSpace) -> None:
         self.space = space
         task = space.task
-        self.goal_literal = 2 * len(task.atoms)
-        rules: list[tuple[int, tuple[int, ...], tuple[int, ...]]] = []
+        goal_literal = 2 * len(task.atoms)
+        rules: list[Rule] = []
 
         def add_rules(cost: int, condition: Condition, extra: tuple[int, ...],
                       effects: tuple[int, ...]) -> None:
@@ -90,58 +187,48 @@ class RelaxedPlanHeuristic:
                 rules += [(0, (2 * p + 1,), (2 * q,)), (0, (2 * q + 1,), (2 * p,)),
                           (0, (2 * p,), (2 * q + 1,)), (0, (2 * q,), (2 * p + 1,))]
         goal = _dnf(task.goal)
-        for term in goal if goal is not None else [()]:
-            rules.append((0, term, (self.goal_literal,)))
-        self.rules = rules
-        self.needs = [len(set(pre)) for _, pre, _ in rules]
-        self.by_literal: list[list[int]] = [[] for _ in range(self.goal_literal + 1)]
-        for number, (_, pre, _) in enumerate(rules):
-            for literal in set(pre):
-                self.by_literal[literal].append(number)
-        self.free_rules = [n for n, need in enumerate(self.needs) if need == 0]
-        self.atoms = bits(space.relevant)
+        terms = goal if goal is not None else [()]
+        self.parts = self._components(rules, terms[0], goal_literal, space.relevant) \
+            if len(terms) == 1 else [_Relaxation(
+                [*rules, *((0, t, (goal_literal,)) for t in terms)], goal_literal,
+                space.relevant)]
         added = deleted = 0
         for action in task.actions:
             for effect in action.effects:
                 added |= effect.add
                 deleted |= effect.delete
-        self.added, self.deleted = added, deleted
+        self.changeable = (deleted, added)
         self.cache: dict[Belief, float] = {}
 
-    def _cost(self, literals: list[int], blocked: frozenset[int] | set[int]) -> float:
-        """``h_add``: the summed cost of reaching the goal literal from ``literals``."""
-        rules, by_literal = self.rules, self.by_literal
-        waiting = list(self.needs)
-        paid = [0] * len(rules)
-        best: dict[int, float] = dict.fromkeys(literals, 0)
-        queue = [(0, literal) for literal in literals]
-        for number in self.free_rules:
-            cost, _, effects = rules[number]
-            for effect in effects:
-                if cost < best.get(effect, INFINITY) and effect not in blocked:
-                    best[effect] = cost
-                    queue.append((cost, effect))
-        heapq.heapify(queue)
-        done = set()
-        goal = self.goal_literal
-        while queue:
-            cost, literal = heapq.heappop(queue)
-            if literal in done:
-                continue
-            if literal == goal:
-                return cost
-            done.add(literal)
-            for number in by_literal[literal]:
-                paid[number] += cost
-                waiting[number] -= 1
-                if waiting[number] == 0:
-                    step, _, effects = rules[number]
-                    total = paid[number] + step
-                    for effect in effects:
-                        if total < best.get(effect, INFINITY) and effect not in blocked:
-                            best[effect] = total
-                            heapq.heappush(queue, (total, effect))
-        return INFINITY
+    @staticmethod
+    def _components(rules: list[Rule], goal: tuple[int, ...], goal_literal: int,
+                    relevant: int) -> list[_Relaxation]:
+        """One relaxation per group of linked literals that holds goal literals."""
+        parent: dict[int, int] = {}
+
+        def find(x: int) -> int:
+            root = parent.setdefault(x, x)
+            while root != parent[root]:
+                root = parent[root]
+            parent[x] = root
+            return root
+
+        for _, pre, effects in rules:
+            linked = [*pre, *effects]
+            for literal in linked[1:]:
+                parent[find(literal)] = find(linked[0])
+        grouped: dict[int, list[int]] = {}
+        for literal in goal:
+            grouped.setdefault(find(literal), []).append(literal)
+        parts = []
+        for root, goals in grouped.items():
+            atoms = 0
+            for literal in {*(x for x in parent if find(x) == root), *goals}:
+                atoms |= 1 << (literal // 2)
+            own = [r for r in rules if find((*r[1], *r[2])[0]) == root]
+            parts.append(_Relaxation([*own, (0, tuple(goals), (goal_literal,))],
+                                     goal_literal, atoms & relevant))
+        return parts
 
     def __call__(self, belief: Belief) -> float:
         """An estimate of the actions still needed; ``inf`` only for a proven dead end."""
@@ -150,29 +237,14 @@ class RelaxedPlanHeuristic:
             return cached
         every, some = self.space.masks(belief)
         keep = self.space.keep(belief)
-        knowledge = []
-        possible = []
-        blocked = set()  # literals no world can ever reach: false now, nothing adds it
-        for atom in self.atoms:
-            bit = 1 << atom
-            if not keep & bit:
-                possible += (2 * atom, 2 * atom + 1)
-                continue
-            if every & bit:
-                knowledge.append(2 * atom)
-                if not self.deleted & bit:
-                    blocked.add(2 * atom + 1)
-            elif not some & bit:
-                knowledge.append(2 * atom + 1)
-                if not self.added & bit:
-                    blocked.add(2 * atom)
-            if some & bit:
-                possible.append(2 * atom)
-            if not every & bit:
-                possible.append(2 * atom + 1)
-        value = self._cost(knowledge, blocked)
-        if value == INFINITY:
-            value = self._cost(possible, blocked)
+        value = 0.0
+        for knowledge in (True, False):  # knowledge first; possibility decides dead ends
+            value = 0.0
+            for part in self.parts:
+                value += part.value(every, some, keep, knowledge, self.changeable)
+                if value == INFINITY:
+                    break
+            if value < INFINITY:
+                break
         self.cache[belief] = value
         return value
-
