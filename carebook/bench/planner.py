@@ -10,8 +10,8 @@ otherwise).  Then both baseline protocols, median of repeated runs in process.
 Targets (issue 3; benchmarks, never timed tests): find-person 40 ≤ 0.5 s and 80 ≤ 3 s;
 medications 8 ≤ 1 s and 12 ≤ 3 s, whole process; each baseline protocol ≤ 20 ms.
 
-Where the time goes (cProfile, ``--profile``; see ``docs`` below)
------------------------------------------------------------------
+Where the time goes
+-------------------
 {profile_note}
 """
 
@@ -33,21 +33,24 @@ from carebook.planner import PlannerOptions, plan, validate
 from carebook.planner.families import FAMILIES
 
 PROFILE_NOTE = """\
-Measured on the issue's machine class (2 cores), ``--profile`` on find-person 80 and
-medications 40:
+Measured with cProfile on this machine class (2 cores; ``--profile`` prints it again):
 
-* find-person (one group of N worlds, 4N ground actions): most of the time is the
-  relaxed-plan heuristic (``RelaxedPlanHeuristic._cost``: a Dijkstra over ~4N relaxed
-  rules per evaluated belief), then successor generation (``BeliefSpace.successors``:
-  the applicability test of every relevant action, two mask operations each) and the
-  group updates of ``move`` (a frozenset of N worlds rebuilt per step).  Grounding the
-  N^2 ``move`` bindings is a few percent.
-* medications (2M groups, 6M actions): the heuristic again, now because every
-  belief has ~M useful actions and each child gets an ``h_add`` evaluation of O(M)
-  rules -- O(M^2) per expansion, O(M^3) for the plan; relevance fixpoints are cached
-  per set of goals reached for good and cost little.
-* Process start-up (interpreter, lark grammar, imports) is about 0.3 s of every
-  whole-process figure.
+* find-person 80 (one group of 80 worlds, 318 ground actions, 238 beliefs expanded,
+  ~0.15 s of planning): about a third is grounding (compiling the 6,400 ``move``
+  bindings' static preconditions), a third the ``h_add`` relaxation (one Dijkstra over
+  ~400 relaxed rules per new belief, ~0.2 ms each) and the rest successor generation
+  (two mask tests per relevant action) and the frozenset rebuilt by each ``move``.
+  Validation in all 80 worlds and the lark parse add ~0.05 s.
+* medications M (2M groups of 2 worlds, 6M actions; 6M beliefs expanded, but each has
+  ~M useful actions, so ~2M^2 children are generated and evaluated): the time is
+  per-child bookkeeping that is O(M) -- the belief masks over 2M groups
+  (``BeliefSpace.masks``) and the sum over the M independent relaxation components
+  of the heuristic (each component's ``h_add`` is cached, so only the medication that
+  changed is re-relaxed).  Hence O(M^3): 12 in ~0.05 s, 40 in ~0.7 s, 80 in ~4 s.
+  Deriving a child's masks from its parent's would make it O(M^2).
+* escalation k: like medications with one useful action per belief, O(k^2).
+* Every whole-process figure carries ~0.15-0.3 s of interpreter start-up, imports and
+  the lark grammar.
 """
 __doc__ = __doc__.format(profile_note=PROFILE_NOTE)
 

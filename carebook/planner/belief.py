@@ -34,69 +34,15 @@ from carebook.planner.grounding import (
     Condition,
     GroundAction,
     GroundTask,
-    condition_atoms,
     holds,
-    initial_worlds_of,
 )
+from carebook.planner.masks import Components, atom_mask, atom_mask_all, bits, literal_masks
+from carebook.planner.worlds import initial_worlds_of
 
 #: ``(known, groups)``: a bit mask and one frozenset of partial worlds per group
 Belief = tuple[int, tuple[frozenset[int], ...]]
 #: ``(condition, add mask, delete mask)``
 Effect = tuple[Condition, int, int]
-
-
-def atom_mask(condition: Condition) -> int:
-    """The fluents a compiled condition reads, as a bit mask."""
-    mask = 0
-    for atom in condition_atoms(condition):
-        mask |= 1 << atom
-    return mask
-
-
-def literal_masks(condition: Condition) -> tuple[int, int] | None:
-    """``(positive, negative)`` masks if ``condition`` is a conjunction of literals."""
-    parts = condition[1] if condition[0] == "and" else (condition,)
-    positive = negative = 0
-    for part in parts:
-        if part[0] == "atom":
-            positive |= 1 << part[1]
-        elif part[0] == "not" and part[1][0] == "atom":
-            negative |= 1 << part[1][1]
-        elif part[0] != "true":
-            return None
-    return positive, negative
-
-
-class _Components:
-    """Union-find over fluent indices."""
-
-    def __init__(self) -> None:
-        self.parent: dict[int, int] = {}
-
-    def find(self, atom: int) -> int:
-        root = self.parent.setdefault(atom, atom)
-        while root != self.parent[root]:
-            root = self.parent[root]
-        while self.parent[atom] != root:
-            self.parent[atom], atom = root, self.parent[atom]
-        return root
-
-    def union(self, mask: int) -> None:
-        atoms = bits(mask)
-        for atom in atoms[1:]:
-            self.parent[self.find(atom)] = self.find(atoms[0])
-        if atoms:
-            self.find(atoms[0])
-
-
-def bits(mask: int) -> list[int]:
-    """The indices of the set bits of ``mask``, lowest first."""
-    out = []
-    while mask:
-        low = mask & -mask
-        out.append(low.bit_length() - 1)
-        mask ^= low
-    return out
 
 
 @dataclass(frozen=True)
@@ -135,7 +81,7 @@ class BeliefSpace:
                         changed = True
         self.uncertain = uncertain
         clauses = [atom_mask_all(parts) & uncertain for _, parts in task.constraints]
-        wide = _Components()  # every coupling: used for relevance of observations
+        wide = Components()  # every coupling: used for relevance of observations
         for mask in clauses:
             wide.union(mask)
         for action in actions:
@@ -156,7 +102,7 @@ class BeliefSpace:
         self._relevance: dict[int, tuple[int, tuple[int, ...]]] = {}
         self.relevant = self.relevance(0)[0]
         # -- the groups actually tracked --------------------------------------------
-        narrow = _Components()
+        narrow = Components()
         for mask in clauses:
             narrow.union(mask)
         for action in actions:
@@ -198,6 +144,7 @@ class BeliefSpace:
         self.known_mask = self.relevant & ~self.grouped
         self.compiled = [self._compile(i, a) for i, a in enumerate(actions)]
         self._stats: dict[frozenset[int], tuple[int, int]] = {}
+        self._masks: dict[Belief, tuple[int, int]] = {}
         self.initial: Belief = self.canonical(
             (task.base & self.known_mask, tuple(initial_groups)), self.relevant)
 
@@ -273,7 +220,10 @@ class BeliefSpace:
 
     # -- reading beliefs ---------------------------------------------------------------
     def masks(self, belief: Belief) -> tuple[int, int]:
-        """``(true in every world, true in some world)`` as bit masks."""
+        """``(true in every world, true in some world)`` as bit masks (cached)."""
+        cached = self._masks.get(belief)
+        if cached is not None:
+            return cached
         known, groups = belief
         every = some = known
         stats = self._stats
@@ -288,6 +238,7 @@ class BeliefSpace:
                 pair = stats[worlds] = (both, either)
             every |= pair[0]
             some |= pair[1]
+        self._masks[belief] = (every, some)
         return every, some
 
     def worlds(self, belief: Belief) -> int:
@@ -422,13 +373,6 @@ class BeliefSpace:
     def keep(self, belief: Belief) -> int:
         """The fluents tracked in ``belief``."""
         return self.relevance(self.reached_for_good(*self.masks(belief)))[0]
-
-
-def atom_mask_all(conditions: list[Condition]) -> int:
-    mask = 0
-    for condition in conditions:
-        mask |= atom_mask(condition)
-    return mask
 
 
 def _apply_world(effects: tuple[Effect, ...], known: int, world: int) -> int:

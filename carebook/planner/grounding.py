@@ -88,6 +88,8 @@ class GroundTask:
     def initial_worlds(self) -> list[int]:
         """Every initial world (bit mask), enumerated once and cached."""
         if self._worlds is None:
+            from carebook.planner.worlds import initial_worlds_of
+
             self._worlds = list(initial_worlds_of(self.base, self.unknown, self.constraints))
         return self._worlds
 
@@ -280,82 +282,6 @@ def ground(domain: Domain, problem: Problem) -> GroundTask:
     constraints = [(kind, [g.condition(p, {}) for p in parts]) for kind, parts in g.constraints]
     unknown = sorted(g.atom_index[k] for k in g.uncertain)
     return GroundTask(g.atoms, actions, goal, g.atom_index, base, unknown, constraints)
-
-
-def initial_worlds_of(
-    base: int, unknown: list[int], constraints: list[tuple[str, list[Condition]]]
-) -> Iterator[int]:
-    """Enumerate every assignment of the unknown fluents that satisfies the constraints.
-
-    ``oneof``: exactly one part holds; ``or``: at least one does.  Backtracking over the
-    unknown fluents; after each assignment every constraint that reads the fluent is
-    evaluated three-valued, so a ``oneof`` over n fluents costs n worlds, not ``2^n``.
-    """
-    assigned_base = ~sum(1 << a for a in unknown)
-    compiled = [(kind, parts, _plain_atoms(parts)) for kind, parts in constraints]
-    watch: dict[int, list[tuple[str, list[Condition], int | None]]] = {}
-    for constraint in compiled:
-        atoms = {a for part in constraint[1] for a in condition_atoms(part)}
-        for atom in sorted(atoms):
-            watch.setdefault(atom, []).append(constraint)
-
-    def possible(constraint: tuple[str, list[Condition], int | None], world: int,
-                 assigned: int) -> bool:
-        kind, parts, atoms = constraint
-        if atoms is not None:  # the usual case, in O(1): bit counts
-            true = (world & assigned & atoms).bit_count()
-            open_ = atoms & ~assigned
-            if kind == "oneof":
-                return true <= 1 and (true == 1 or open_ != 0)
-            return true >= 1 or open_ != 0
-        values = [_holds3(part, world, assigned) for part in parts]
-        true = values.count(True)
-        if kind == "oneof":
-            return true <= 1 and (true == 1 or None in values)
-        return true >= 1 or None in values
-
-    if not all(possible(constraint, base, assigned_base) for constraint in compiled):
-        return
-
-    def extend(position: int, world: int, assigned: int) -> Iterator[int]:
-        if position == len(unknown):
-            yield world
-            return
-        atom = unknown[position]
-        now = assigned | 1 << atom
-        for value in (0, 1):
-            candidate = world | (value << atom)
-            if all(possible(constraint, candidate, now) for constraint in watch.get(atom, ())):
-                yield from extend(position + 1, candidate, now)
-
-    yield from extend(0, base, assigned_base)
-
-
-def _plain_atoms(parts: list[Condition]) -> int | None:
-    """The mask of the parts if every part is a distinct plain atom, else None."""
-    mask = 0
-    for part in parts:
-        if part[0] != "atom" or mask >> part[1] & 1:
-            return None
-        mask |= 1 << part[1]
-    return mask
-
-
-def _holds3(condition: Condition, world: int, assigned: int) -> bool | None:
-    """Three-valued :func:`holds`: ``None`` while it depends on unassigned fluents."""
-    kind = condition[0]
-    if kind == "atom":
-        return bool(world >> condition[1] & 1) if assigned >> condition[1] & 1 else None
-    if kind == "not":
-        inner = _holds3(condition[1], world, assigned)
-        return None if inner is None else not inner
-    if kind in ("and", "or"):
-        values = [_holds3(c, world, assigned) for c in condition[1]]
-        decisive = kind == "or"
-        if decisive in values:
-            return decisive
-        return None if None in values else not decisive
-    return kind == "true"
 
 
 def _junction(kind: str, parts: list[Condition]) -> Condition:

@@ -21,8 +21,9 @@ from __future__ import annotations
 import heapq
 import math
 
-from carebook.planner.belief import Belief, BeliefSpace, bits
+from carebook.planner.belief import Belief, BeliefSpace
 from carebook.planner.grounding import Condition
+from carebook.planner.masks import bits
 
 INFINITY = math.inf
 _MAX_DISJUNCTS = 16
