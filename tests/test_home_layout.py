@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -33,15 +34,32 @@ def test_layout_builds_a_world_with_every_thing_in_it(name: str) -> None:
 
 
 def test_walls_leave_a_gap_at_every_door() -> None:
-    layout = load_layout("default")
-    grid = Home(layout).occupancy_grid(0.05, doors_closed=False)
-    for door in layout.doors.values():
-        assert not grid.occupied(*door.at), door.name
-    closed = load_layout("default")
-    with Home(closed) as home:
-        assert home.occupancy_grid(0.05).occupied(*closed.doors["front"].at)  # leaf shut
+    with Home("default") as home:
+        layout = home.layout
+        grid = home.occupancy_grid(0.05, doors_closed=False)
+        for door in layout.doors.values():
+            assert not grid.occupied(*door.at), door.name
+        assert home.occupancy_grid(0.05).occupied(*layout.doors["front"].at)  # leaf shut
         home.set_door("front", True)
-        assert not home.occupancy_grid(0.05).occupied(*closed.doors["front"].at)
+        assert not home.occupancy_grid(0.05).occupied(*layout.doors["front"].at)
+
+
+def test_added_obstacle_is_sensed_but_not_in_the_map() -> None:
+    with Home("default") as home:
+        home.robot.set_base_pose(1.5, 2.0, 0.0)
+        body = home.add_obstacle("parcel", (2.2, 2.0), (0.1, 0.3))
+        assert home.bodies["parcel"] == body
+        scan = home.robot.laser_scan()
+        assert scan.hits[int(np.argmin(np.abs(scan.angles)))] == body
+        assert not home.occupancy_grid(0.05).occupied(2.2, 2.0)
+        with pytest.raises(ValueError, match="already a body"):
+            home.add_obstacle("parcel", (2.2, 2.5), (0.1, 0.1))
+        with pytest.raises(KeyError, match="not an added obstacle"):
+            home.remove_obstacle("sofa")
+        home.remove_obstacle("parcel")
+        assert "parcel" not in home.bodies
+        scan = home.robot.laser_scan()
+        assert scan.hits[int(np.argmin(np.abs(scan.angles)))] != body
 
 
 def test_occupancy_grid_marks_walls_and_furniture() -> None:

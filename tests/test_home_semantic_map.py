@@ -8,7 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from carebook.home import Home, SemanticMap, load_layout
+from carebook.home import Home, SemanticMap, load_layout, occupancy_grid
+from carebook.home.bullet import pb
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +37,7 @@ def test_where_is_the_pill_box(smap: SemanticMap) -> None:
 
 
 def test_parking_poses_face_the_object_and_are_free(smap: SemanticMap) -> None:
-    grid = Home("default").occupancy_grid(0.05)
+    grid = occupancy_grid(load_layout("default"), 0.05)  # every door leaf closed
     for name in ("kitchen_table", "high_shelf", "coffee_table"):
         poses = smap.parking_poses(name)
         assert poses, name
@@ -83,8 +84,6 @@ def test_moving_the_pill_box_updates_its_parent() -> None:
 
 
 def test_sync_follows_objects_moved_in_the_world() -> None:
-    import pybullet as pb
-
     with Home("apartment") as home:
         body = home.bodies["cup"]
         table = home.layout.furniture["kitchenette"]

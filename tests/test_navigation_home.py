@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pybullet as pb
 import pytest
 
 from carebook.home import Home
@@ -16,13 +15,6 @@ from carebook.skills.navigation.navigate import (
     robot_footprint,
 )
 from carebook.skills.navigation.parking import ParkingOptions
-
-
-def add_box(home: Home, x: float, y: float, half: tuple[float, float]) -> int:
-    """A new obstacle the robot's map does not know (a moved chair, a closed door)."""
-    shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[*half, 0.5],
-                                    physicsClientId=home.client)
-    return pb.createMultiBody(0, shape, -1, [x, y, 0.5], physicsClientId=home.client)
 
 
 def clearance(navigator: Navigator, trajectory: np.ndarray) -> float:
@@ -69,13 +61,13 @@ def test_goal_inside_furniture_is_unreachable(home):
 def test_replans_around_a_blocked_door_it_only_sees_on_the_way(home):
     navigator = Navigator(home)
     goal = (1.5, 2.5, 0.0)  # the hall, from the charging station in the living room
-    add_box(home, 3.0, 6.0, (0.3, 0.6))  # blocks the living room - bedroom doorway
-    kitchen_door = add_box(home, 5.0, 3.5, (0.6, 0.3))  # and the kitchen - living room one
+    home.add_obstacle("bedroom_block", (3.0, 6.0), (0.3, 0.6))  # living room - bedroom door
+    home.add_obstacle("kitchen_block", (5.0, 3.5), (0.6, 0.3))  # and kitchen - living room
     outcome = navigator.navigate_to(goal)
     assert outcome.reason == "blocked"  # ... so the hall cannot be reached at all
     assert outcome.replans > 1
     # the kitchen door opens again; a new navigation forgets the old sightings
-    pb.removeBody(kitchen_door, physicsClientId=home.client)
+    home.remove_obstacle("kitchen_block")
     home.robot.set_base_pose(*home.layout.charging_station)
     outcome = navigator.navigate_to(goal)
     assert outcome.succeeded, outcome.detail
@@ -85,9 +77,9 @@ def test_replans_around_a_blocked_door_it_only_sees_on_the_way(home):
 
 def test_boxed_in_robot_reports_blocked(home):
     x, y, _ = home.robot.base_pose()
-    for dx, dy, half in ((0.6, 0, (0.05, 0.7)), (-0.6, 0, (0.05, 0.7)),
-                         (0, 0.6, (0.7, 0.05)), (0, -0.6, (0.7, 0.05))):
-        add_box(home, x + dx, y + dy, half)
+    for i, (dx, dy, half) in enumerate(((0.6, 0, (0.05, 0.7)), (-0.6, 0, (0.05, 0.7)),
+                                        (0, 0.6, (0.7, 0.05)), (0, -0.6, (0.7, 0.05)))):
+        home.add_obstacle(f"wall_{i}", (x + dx, y + dy), half)
     options = NavigationOptions(blocked_patience=2.0)
     outcome = Navigator(home, options).go_to_furniture("kitchen_table")
     assert outcome.reason == "blocked"

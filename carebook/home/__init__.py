@@ -55,7 +55,9 @@ Doors and objects
     ``home.front_door``, ``door_open(name)``, ``set_door(name, open)``,
     ``object_position(name)``, ``place_object(name, at=(x, y) | on=furniture)``,
     ``grasp_object(name)``, ``carry_object(name, xyz)``, ``sync_semantic_map()``,
-    ``home.bodies`` (name -> pybullet body id), ``home.client``.
+    ``add_obstacle(name, at, half, height=1.0)`` / ``remove_obstacle(name)`` (a box the
+    layout and so the maps do not know), ``home.bodies`` (name -> pybullet body id),
+    ``home.client``.
 Semantic map (:class:`SemanticMap`, ``home.semantic_map``, seed 001 §3.1)
     ``where_is(name) -> Location``, ``parking_poses(large_object)``,
     ``objects_on(large_object)``, ``large_objects_in(room)``,

@@ -84,6 +84,7 @@ class Home:
         self.front_door = next((d for d, door in self.layout.doors.items() if door.exterior),
                                next(iter(self._open), ""))
         self._held: set[str] = set()
+        self._obstacles: set[str] = set()
         self.last_grasped_from: dict[str, np.ndarray] = {}
         c = self.client
         pb.setGravity(0, 0, self.options.gravity, physicsClientId=c)
@@ -215,6 +216,39 @@ class Home:
             door = g.edges[p, q].get("door")
             return door if door in self._open else None
         return None
+
+    # -- obstacles the map does not know ------------------------------------------------------
+    def add_obstacle(self, name: str, at: tuple[float, float], half: tuple[float, float],
+                     height: float = 1.0) -> int:
+        """Put a box on the floor that is not in the layout (a moved chair, a parcel in a
+        doorway); returns its body id, also in ``home.bodies[name]``.
+
+        The occupancy grid and the semantic map are built from the layout, so they do
+        not show it: the robot learns of it only through its sensors (seed 001 §4.1.2).
+
+        Parameters
+        ----------
+        name
+            A new body name.
+        at
+            Centre ``(x, y)`` of the footprint [m].
+        half
+            Half extents ``(hx, hy)`` of the footprint [m].
+        height
+            Height of the box [m].
+        """
+        if name in self.bodies:
+            raise ValueError(f"there is already a body named {name!r}")
+        self._obstacles.add(name)
+        return self._box(name, (at[0], at[1], height / 2), (half[0], half[1], height / 2),
+                         (0.8, 0.5, 0.2))
+
+    def remove_obstacle(self, name: str) -> None:
+        """Take away a box put there by :meth:`add_obstacle`."""
+        if name not in self._obstacles:
+            raise KeyError(f"{name!r} is not an added obstacle; added: {sorted(self._obstacles)}")
+        self._obstacles.discard(name)
+        pb.removeBody(self.bodies.pop(name), physicsClientId=self.client)
 
     # -- small objects -----------------------------------------------------------------------
     def object_position(self, name: str) -> np.ndarray:
