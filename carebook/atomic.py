@@ -1,7 +1,8 @@
 """Atomic file writes: a temp file in the same folder, then ``os.replace``.
 
 Bad input or a crash never leaves a half-written file behind (DESIGN, "Rules of the
-house").
+house").  A place that cannot be written (a missing permission, a file where a folder
+should be) is the user's mistake: it raises :class:`~carebook.errors.CarebookError`.
 """
 
 from __future__ import annotations
@@ -12,6 +13,8 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
+from carebook.errors import CarebookError
+
 
 @contextlib.contextmanager
 def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
@@ -19,18 +22,32 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
 
     For libraries that write by file name (``figure.savefig(tmp)``).  On an exception
     the temporary file is removed and ``path`` is left as it was.
+
+    Raises
+    ------
+    CarebookError
+        If the folder cannot be made or the file cannot be put in place.
     """
     target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    handle, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix,
-                                    dir=target.parent)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        handle, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix,
+                                        dir=target.parent)
+    except OSError as error:
+        raise _cannot_write(target, error) from None
     os.close(handle)
     temporary = Path(name)
     try:
         yield temporary
         os.replace(temporary, target)
+    except OSError as error:
+        raise _cannot_write(target, error) from None
     finally:
         temporary.unlink(missing_ok=True)
+
+
+def _cannot_write(target: Path, error: OSError) -> CarebookError:
+    return CarebookError(f"cannot write {target}: {error.strerror or error}")
 
 
 def write_text(path: str | os.PathLike[str], text: str) -> Path:

@@ -74,6 +74,24 @@ def test_bad_figure_suffix_is_a_clean_error(capsys, tmp_path):
     assert code == 2 and ".svg" in err
 
 
+def test_unwritable_outputs_are_clean_errors(capsys, tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder")
+    code, _, err = run(capsys, "plan", pddl_path("medication", "domain.pddl"),
+                       pddl_path("medication", "problem.pddl"), "--figure", blocker / "x.svg")
+    assert code == 2 and "cannot write" in err and "Traceback" not in err
+    code, _, err = run(capsys, "demo", "--out", blocker / "out")
+    assert code == 2 and "cannot write" in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("sizes", ["0", ",", "x", "3,-1"])
+def test_bench_refuses_bad_sizes(capsys, sizes):
+    with pytest.raises(SystemExit) as stop:
+        main(["bench", "planner", "--sizes", sizes, "--no-process"])
+    assert stop.value.code == 2
+    assert "positive integers" in capsys.readouterr().err
+
+
 def test_demo_writes_plans_and_figures(capsys, tmp_path):
     code, out, _ = run(capsys, "demo", "--out", tmp_path)
     assert code == 0

@@ -57,6 +57,14 @@ def test_customize_spelling_json_and_protocols_subcommands(capsys, tmp_path):
     assert [v["version"] for v in json.loads(out)] == [0, 1, 2]
 
 
+def test_an_unwritable_store_is_a_clean_error(capsys, tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder")
+    code, _, err = run(capsys, "customise", "medication", "--answers",
+                       answers(tmp_path, {"find_bottle": "yes"}), "--store", blocker)
+    assert code == 2 and "cannot write to the store" in err and "Traceback" not in err
+
+
 def test_roles_at_the_cli(capsys, tmp_path):
     store = tmp_path / "store"
     path = answers(tmp_path, {"find_bottle": "yes"})

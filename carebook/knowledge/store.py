@@ -192,12 +192,16 @@ class ProtocolStore:
     def _write(self, protocol: str, role: Role, answers: dict, domain: str, problem: str,
                plan: dict, changes: tuple[str, ...], reverts: int | None) -> Version:
         folder = self._folder(protocol)
-        folder.mkdir(parents=True, exist_ok=True)
         number = max(self.numbers(protocol), default=0) + 1
         time = self.clock().isoformat()
         meta = {"protocol": protocol, "version": number, "time": time, "role": role.value,
                 "reverts": reverts, "changes": list(changes)}
-        temporary = Path(tempfile.mkdtemp(prefix=f".v{number:04d}.", dir=folder))
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            temporary = Path(tempfile.mkdtemp(prefix=f".v{number:04d}.", dir=folder))
+        except OSError as error:
+            raise StoreError(f"cannot write to the store {self.root}: "
+                             f"{error.strerror or error}") from None
         try:
             files = {"answers.yaml": yaml.safe_dump(answers, sort_keys=False,
                                                     allow_unicode=False),
