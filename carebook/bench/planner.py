@@ -62,7 +62,7 @@ PROTOCOL_RUNS = 20
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--family", action="append", choices=sorted(FAMILIES),
                         help="family to run (repeatable; default: all three)")
-    parser.add_argument("--sizes", default="5,10,20,40,80",
+    parser.add_argument("--sizes", type=sizes, default="5,10,20,40,80",
                         help="comma-separated sizes (default 5,10,20,40,80)")
     parser.add_argument("--time-limit", type=float, default=60.0, metavar="S",
                         help="planning time limit per instance (default 60 s)")
@@ -71,6 +71,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="skip the whole-process timing of each instance")
     parser.add_argument("--profile", action="store_true",
                         help="also print a cProfile summary of the largest instance")
+
+
+def sizes(text: str) -> list[int]:
+    """``"5,10,20"`` -> ``[5, 10, 20]``; anything else is refused (argparse: exit 2)."""
+    try:
+        values = [int(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        values = []
+    if not values or min(values) < 1:
+        raise argparse.ArgumentTypeError(
+            f"expected positive integers separated by commas, got {text!r}")
+    return values
 
 
 def solve(family: str, size: int, time_limit: float = 60.0) -> dict:
@@ -126,15 +138,9 @@ def profile(family: str, size: int, time_limit: float, top: int = 12) -> str:
 
 def run(args: argparse.Namespace) -> int:
     families = args.family or sorted(FAMILIES)
-    try:
-        sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
-    except ValueError:
-        print(f"carebook: error: --sizes must be integers, got {args.sizes!r}",
-              file=sys.stderr)
-        return 2
     rows = []
     for family in families:
-        for size in sizes:
+        for size in args.sizes:
             row = solve(family, size, args.time_limit)
             if not args.no_process and row["status"] == "solved":
                 row["process_seconds"] = round(
@@ -155,7 +161,7 @@ def run(args: argparse.Namespace) -> int:
         print("\nevery solved plan above was validated in every initial world "
               "(world by world, or on factored beliefs when there are too many)")
     if args.profile:
-        print(profile(families[-1], max(sizes), args.time_limit))
+        print(profile(families[-1], max(args.sizes), args.time_limit))
     ok = all(r["valid"] is not False for r in rows) and all(r["valid"] for r in protocols)
     return 0 if ok else 1
 
