@@ -44,14 +44,7 @@ class _Relaxed:
 
     def __init__(self, domain: Domain, problem: Problem) -> None:
         self.domain = domain
-        parents = domain.type_parent()
-        self.objects: dict[str, list[str]] = {t: [] for t in parents}
-        for obj in (*domain.constants, *problem.objects):
-            node, seen = obj.type, set()
-            while node not in seen:
-                self.objects.setdefault(node, []).append(obj.name)
-                seen.add(node)
-                node = parents.get(node, "object")
+        self.objects = domain.objects_by_type(problem.objects)
         self.facts: set[Fact] = set()
         for fact in problem.init:
             self.facts.update(_initatoms(fact))

@@ -183,20 +183,6 @@ def wire(domain: Domain, gates: Sequence[Gate], baseline_actions: Sequence[str])
                   domain.predicates, tuple(actions))
 
 
-def _objects_of(type_name: str, objects: Sequence[TypedName], parents: dict[str, str]
-                ) -> list[str]:
-    out = []
-    for obj in objects:
-        node, seen = obj.type, set()
-        while node not in seen:
-            if node == type_name:
-                out.append(obj.name)
-                break
-            seen.add(node)
-            node = parents.get(node, "object")
-    return out
-
-
 def regenerate_problem(base: Problem, domain: Domain, plugins: Sequence[PlugIn]) -> Problem:
     """The baseline problem plus what the plug-ins need, for ``domain``.
 
@@ -222,13 +208,12 @@ def regenerate_problem(base: Problem, domain: Domain, plugins: Sequence[PlugIn])
             types[obj.name] = obj.type
             objects.append(obj)
         init += [fact for fact in plugin.facts if fact not in init]
-    parents = domain.type_parent()
-    everything = [*domain.constants, *objects]
+    of_type = domain.objects_by_type(objects)
     for plugin in plugins:
         for gate in plugin.gates:
             if gate.watched is None:
                 continue
-            pools = [_objects_of(t, everything, parents) for t in gate.types]
+            pools = [of_type.get(t, []) for t in gate.types]
             for args in itertools.product(*pools):
                 fact = Atom(gate.predicate, tuple(args))
                 if tuple(args) != gate.closed and fact not in init:

@@ -12,6 +12,7 @@ so ``parse(write(parse(text))) == parse(text)``.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Union
 
@@ -154,6 +155,24 @@ class Domain:
         parents = dict(self.types)
         parents.setdefault("object", "object")
         return parents
+
+    def objects_by_type(self, objects: Iterable[TypedName] = ()) -> dict[str, list[str]]:
+        """``{type: names}``: the constants and ``objects`` of each type, subtypes included.
+
+        Every declared type has an entry (maybe empty); names keep their declaration
+        order and appear once.
+        """
+        parents = self.type_parent()
+        out: dict[str, list[str]] = {t: [] for t in parents}
+        for obj in (*self.constants, *objects):
+            kind, seen = obj.type, set()
+            while kind not in seen:
+                seen.add(kind)
+                bucket = out.setdefault(kind, [])
+                if obj.name not in bucket:
+                    bucket.append(obj.name)
+                kind = parents.get(kind, "object")
+        return out
 
     def predicate(self, name: str) -> PredicateDecl | None:
         return next((p for p in self.predicates if p.name == name), None)

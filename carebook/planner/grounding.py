@@ -135,17 +135,7 @@ class _Grounder:
     def __init__(self, domain: Domain, problem: Problem) -> None:
         self.domain = domain
         self.problem = problem
-        parents = domain.type_parent()
-        self.objects_of: dict[str, list[str]] = {t: [] for t in parents}
-        for obj in (*domain.constants, *problem.objects):
-            kind = obj.type
-            seen: set[str] = set()
-            while kind not in seen:
-                seen.add(kind)
-                bucket = self.objects_of.setdefault(kind, [])
-                if obj.name not in bucket:
-                    bucket.append(obj.name)
-                kind = parents.get(kind, "object")
+        self.objects_of = domain.objects_by_type(problem.objects)
         self.effect_predicates = {
             atom.predicate for action in domain.actions for atom in _effect_atoms(action.effect)
         }
