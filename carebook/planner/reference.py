@@ -21,9 +21,9 @@ import math
 import time
 
 from carebook.pddl import Domain, Problem
-from carebook.planner.graph import GOAL, PlanGraph, PlanNode
+from carebook.planner.graph import PlanGraph, PlanNode
 from carebook.planner.grounding import GroundAction, GroundTask, apply_effects, ground, holds
-from carebook.planner.search import PlannerOptions
+from carebook.planner.search import PlannerOptions, number_plan
 
 Belief = frozenset[int]
 Edge = tuple[int, tuple[Belief, ...]]
@@ -103,39 +103,14 @@ def reference_plan_task(task: GroundTask, options: PlannerOptions | None = None,
                       "possible world")
     if height[root] > options.max_height:
         return finish("timeout", f"gave up: no plan of height {options.max_height} or less")
-    root_id, nodes = _extract(task, root, goal, edges, height)
+
+    def least_height(belief: Belief) -> Edge:
+        """The first action (in grounding order) of least height."""
+        return next((i, ch) for i, ch in edges[belief]
+                    if 1 + max(height[c] for c in ch) == height[belief])
+
+    root_id, nodes = number_plan(task, root, goal.__getitem__, least_height)
     return finish("solved", root_id=root_id, nodes=nodes)
-
-
-def _extract(task: GroundTask, root: Belief, goal: dict, edges: dict,
-             height: dict) -> tuple[str, dict[str, PlanNode]]:
-    """Number the beliefs of the least-height plan breadth-first into plan nodes."""
-    ids: dict[Belief, str] = {}
-    order: list[Belief] = []
-
-    def ident(belief: Belief) -> str:
-        if goal[belief]:
-            return GOAL
-        if belief not in ids:
-            ids[belief] = f"n{len(ids)}"
-            order.append(belief)
-        return ids[belief]
-
-    root_id = ident(root)
-    nodes: dict[str, PlanNode] = {}
-    for belief in order:  # grows while it is read
-        index, children = next(
-            (i, ch) for i, ch in edges[belief]
-            if 1 + max(height[c] for c in ch) == height[belief])
-        action = task.actions[index]
-        node_id = ids[belief]
-        if action.observe is not None:
-            yes, no = (ident(c) for c in children)
-            nodes[node_id] = PlanNode(node_id, action.name, task.atom_name(action.observe),
-                                      yes, no)
-        else:
-            nodes[node_id] = PlanNode(node_id, action.name, next=ident(children[0]))
-    return root_id, nodes
 
 
 def reference_plan(domain: Domain, problem: Problem,

@@ -37,7 +37,9 @@ from __future__ import annotations
 import heapq
 import itertools
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TypeVar
 
 from carebook.pddl import Domain, Problem
 from carebook.planner.belief import Belief, BeliefSpace
@@ -49,6 +51,8 @@ from carebook.planner.heuristic import INFINITY, RelaxedPlanHeuristic
 Connector = tuple[int, tuple[Belief, ...]]
 #: one step of a weak plan: belief, action, children, the child the plan follows
 Step = tuple[Belief, int, tuple[Belief, ...], Belief]
+#: a belief of either planner (factored here, explicit in the reference planner)
+B = TypeVar("B")
 #: weight of the heuristic in the weak-plan search (``g + WEIGHT * h``)
 WEIGHT = 3.0
 
@@ -253,32 +257,39 @@ class _AndOrSearch:
             tips = self.open_tips(root)
         return True
 
-    def graph(self, root: Belief) -> tuple[str, dict[str, PlanNode]]:
-        """Number the solved beliefs breadth-first from the root into plan nodes."""
-        ids: dict[Belief, str] = {}
-        order: list[Belief] = []
 
-        def ident(belief: Belief) -> str:
-            if self.is_goal(belief):
-                return GOAL
-            if belief not in ids:
-                ids[belief] = f"n{len(ids)}"
-                order.append(belief)
-            return ids[belief]
+def number_plan(task: GroundTask, root: B, is_goal: Callable[[B], bool],
+                chosen: Callable[[B], tuple[int, tuple[B, ...]]]
+                ) -> tuple[str, dict[str, PlanNode]]:
+    """Number the beliefs of a plan breadth-first from ``root`` into plan nodes.
 
-        root_id = ident(root)
-        nodes: dict[str, PlanNode] = {}
-        for belief in order:  # grows while it is read
-            index, children = self.solved[belief]
-            action = self.space.task.actions[index]
-            node_id = ids[belief]
-            if action.observe is not None:
-                yes, no = (ident(c) for c in children)
-                nodes[node_id] = PlanNode(node_id, action.name,
-                                          self.space.task.atom_name(action.observe), yes, no)
-            else:
-                nodes[node_id] = PlanNode(node_id, action.name, next=ident(children[0]))
-        return root_id, nodes
+    ``chosen(belief)`` is the plan's step there: an action index of ``task`` and its
+    children (two for sensing, true first); a goal belief becomes ``"goal"``.
+    """
+    ids: dict[B, str] = {}
+    order: list[B] = []
+
+    def ident(belief: B) -> str:
+        if is_goal(belief):
+            return GOAL
+        if belief not in ids:
+            ids[belief] = f"n{len(ids)}"
+            order.append(belief)
+        return ids[belief]
+
+    root_id = ident(root)
+    nodes: dict[str, PlanNode] = {}
+    for belief in order:  # grows while it is read
+        index, children = chosen(belief)
+        action = task.actions[index]
+        node_id = ids[belief]
+        if action.observe is not None:
+            yes, no = (ident(c) for c in children)
+            nodes[node_id] = PlanNode(node_id, action.name, task.atom_name(action.observe),
+                                      yes, no)
+        else:
+            nodes[node_id] = PlanNode(node_id, action.name, next=ident(children[0]))
+    return root_id, nodes
 
 
 def plan_task(task: GroundTask, options: PlannerOptions | None = None,
@@ -308,7 +319,7 @@ def plan_task(task: GroundTask, options: PlannerOptions | None = None,
                           "possible world")
     except _LimitReachedError as limit:
         return finish("timeout", f"gave up: {limit}")
-    root_id, nodes = search.graph(root)
+    root_id, nodes = number_plan(task, root, search.is_goal, search.solved.__getitem__)
     return finish("solved", root_id=root_id, nodes=nodes)
 
 
