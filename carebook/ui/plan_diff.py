@@ -10,19 +10,17 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
-from carebook.atomic import atomic_path
-from carebook.errors import CarebookError
 from carebook.knowledge.customise import Customisation
-from carebook.ui.plan_figure import draw_plan, layout
+from carebook.ui.plan_figure import draw_plan, extent, layout, save_figure
 
 
 def _size(result: Customisation, baseline: bool) -> tuple[float, float]:
     graphs = [result.baseline, result.graph] if baseline else [result.graph]
     widths, heights = [], []
     for graph in graphs:
-        positions, _ = layout(graph)
-        widths.append(max((x for x, _ in positions.values()), default=0) + 1)
-        heights.append(-min((y for _, y in positions.values()), default=0) + 1)
+        width, height = extent(layout(graph)[0])
+        widths.append(width)
+        heights.append(height)
     return max(6.0, 2.3 * sum(widths)), max(3.0, 1.2 * max(heights))
 
 
@@ -45,13 +43,4 @@ def draw_customisation(result: Customisation, *, baseline: bool = True) -> Figur
 def save_customisation_figure(result: Customisation, path: str | Path, *,
                               baseline: bool = True) -> Path:
     """Draw and save atomically (.svg, .png or .pdf)."""
-    target = Path(path)
-    if target.suffix.lower() not in {".svg", ".png", ".pdf"}:
-        raise CarebookError(f"{target}: a figure must end in .svg, .png or .pdf")
-    fig = draw_customisation(result, baseline=baseline)
-    try:
-        with atomic_path(target) as temporary:
-            fig.savefig(temporary, format=target.suffix.lstrip(".").lower())
-    finally:
-        plt.close(fig)
-    return target
+    return save_figure(lambda: draw_customisation(result, baseline=baseline), path)

@@ -9,7 +9,7 @@ nodes green, as the seed paints the steps a caregiver's customisation added, and
 from __future__ import annotations
 
 import textwrap
-from collections.abc import Collection
+from collections.abc import Callable, Collection
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -63,12 +63,18 @@ def layout(graph: PlanGraph) -> tuple[dict[str, tuple[float, float]], list[tuple
     return positions, edges
 
 
+def extent(positions: dict[str, tuple[float, float]]) -> tuple[float, float]:
+    """``(width, height)`` of a :func:`layout` in grid cells (at least one each)."""
+    width = max((x for x, _ in positions.values()), default=0) + 1
+    height = -min((y for _, y in positions.values()), default=0) + 1
+    return width, height
+
+
 def draw_plan(graph: PlanGraph, *, highlight: Collection[str] = (), current: str | None = None,
               title: str | None = None, ax=None) -> Figure:
     """Draw ``graph``; returns the matplotlib figure (nothing is shown or saved)."""
     positions, edges = layout(graph)
-    width = max((x for x, _ in positions.values()), default=0) + 1
-    height = -min((y for _, y in positions.values()), default=0) + 1
+    width, height = extent(positions)
     if ax is None:
         fig, ax = plt.subplots(figsize=(max(6.0, 2.6 * width), max(3.0, 1.25 * height)))
     else:
@@ -107,10 +113,23 @@ def draw_plan(graph: PlanGraph, *, highlight: Collection[str] = (), current: str
 
 def save_plan_figure(graph: PlanGraph, path: str | Path, **draw_options) -> Path:
     """Draw ``graph`` and save it (format from the suffix: .svg, .png, .pdf) atomically."""
+    return save_figure(lambda: draw_plan(graph, **draw_options), path)
+
+
+def save_figure(draw: Callable[[], Figure], path: str | Path) -> Path:
+    """Save the figure ``draw()`` makes to ``path`` atomically, then close it.
+
+    The suffix (.svg, .png or .pdf) gives the format and is checked before drawing.
+
+    Raises
+    ------
+    CarebookError
+        For another suffix, or a place that cannot be written.
+    """
     target = Path(path)
     if target.suffix.lower() not in {".svg", ".png", ".pdf"}:
         raise CarebookError(f"{target}: a figure must end in .svg, .png or .pdf")
-    fig = draw_plan(graph, **draw_options)
+    fig = draw()
     try:
         with atomic_path(target) as temporary:
             fig.savefig(temporary, format=target.suffix.lstrip(".").lower())
