@@ -13,6 +13,9 @@ from pathlib import Path
 
 _PACKAGE = Path(__file__).resolve().parent
 
+#: The baseline care protocols of seed 000 (``pddl/<name>/``, ``assets/vocabulary/<name>.yaml``)
+PROTOCOLS = ("medication", "wandering")
+
 
 @cache
 def data_root() -> Path:

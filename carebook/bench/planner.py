@@ -27,10 +27,9 @@ import subprocess
 import sys
 import time
 
-from carebook import pddl_path
-from carebook.pddl import load_domain, load_problem
 from carebook.planner import PlannerOptions, plan, validate
 from carebook.planner.families import FAMILIES
+from carebook.resources import PROTOCOLS
 
 PROFILE_NOTE = """\
 Measured with cProfile on this machine class (2 cores; ``--profile`` prints it again):
@@ -55,7 +54,6 @@ Measured with cProfile on this machine class (2 cores; ``--profile`` prints it a
 __doc__ = __doc__.format(profile_note=PROFILE_NOTE)
 
 HELP = "time the contingent planner on generated care-protocol families and the baselines"
-PROTOCOLS = ("medication", "wandering")
 PROTOCOL_RUNS = 20
 
 
@@ -112,10 +110,11 @@ def process_seconds(family: str, size: int, time_limit: float) -> float:
 
 def protocol_figures() -> list[dict]:
     """Both baseline protocols: median planning time over repeated runs, in process."""
+    from carebook.knowledge.customise import baseline  # not needed by the subprocesses
+
     rows = []
     for name in PROTOCOLS:
-        domain = load_domain(pddl_path(name, "domain.pddl"))
-        problem = load_problem(pddl_path(name, "problem.pddl"), domain=domain)
+        domain, problem = baseline(name)
         times = []
         for _ in range(PROTOCOL_RUNS):
             started = time.perf_counter()

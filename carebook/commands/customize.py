@@ -17,9 +17,9 @@ from pathlib import Path
 
 from carebook.knowledge.access import Role, require
 from carebook.knowledge.errors import PlanningFailed
+from carebook.resources import PROTOCOLS
 
 HELP = "customise a care protocol from a caregiver's answers; save it as a new version"
-PROTOCOLS = ("medication", "wandering")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

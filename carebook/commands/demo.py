@@ -13,13 +13,11 @@ import argparse
 from pathlib import Path
 
 from carebook.atomic import write_text
-from carebook.pddl import load_domain, load_problem
 from carebook.planner import plan, validate
 from carebook.planner.wording import as_plain, as_text
-from carebook.resources import pddl_path
+from carebook.resources import PROTOCOLS
 
 HELP = "plan both baseline care protocols, print them in plain language, write out/"
-PROTOCOLS = ("medication", "wandering")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -31,12 +29,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from carebook.knowledge.customise import baseline
     from carebook.ui.plan_figure import save_plan_figure
 
     failures = 0
     for protocol in PROTOCOLS:
-        domain = load_domain(pddl_path(protocol, "domain.pddl"))
-        problem = load_problem(pddl_path(protocol, "problem.pddl"), domain=domain)
+        domain, problem = baseline(protocol)
         graph = plan(domain, problem)
         check = validate(graph, domain, problem)
         print(f"== {protocol}: {graph.status} in {graph.seconds * 1000:.1f} ms, "

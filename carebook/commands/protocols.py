@@ -11,7 +11,8 @@ from __future__ import annotations
 import argparse
 import json
 
-from carebook.commands.customize import PROTOCOLS, add_store_arguments
+from carebook.commands.customize import add_store_arguments
+from carebook.resources import PROTOCOLS
 
 HELP = "the saved versions of care protocols: history, diff, revert"
 
