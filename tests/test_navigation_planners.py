@@ -7,11 +7,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from carebook.home import load_layout, occupancy_grid
 from carebook.skills.navigation.astar import astar
-from carebook.skills.navigation.costmap import Costmap, CostmapOptions
+from carebook.skills.navigation.costmap import Costmap, CostmapOptions, disc_points
 from carebook.skills.navigation.dstar_lite import DStarLite
 from carebook.skills.navigation.grid_graph import INF, GridGraph
-from carebook.skills.navigation.synthetic_home import synthetic_home
 
 
 def random_grid(seed: int, size: int, density: float) -> np.ndarray:
@@ -101,19 +101,19 @@ def test_unreachable_goal_becomes_reachable_after_a_door_opens():
     assert path.cost == astar(graph, graph.cell_id(2, 0), graph.cell_id(2, 8)).cost
 
 
-def test_repair_on_the_synthetic_home_matches_astar_after_sensing_a_blob():
-    plan = synthetic_home(seed=3)
-    costmap = Costmap(plan.static, plan.origin, CostmapOptions())
+def test_repair_in_the_default_home_matches_astar_after_sensing_a_blob():
+    layout = load_layout("default")
+    options = CostmapOptions()
+    grid = occupancy_grid(layout, options.resolution)
+    costmap = Costmap(grid.grid, grid.origin, options)
     graph = GridGraph(costmap.cost, costmap.resolution)
-    start = costmap.cell_id(np.array([1.0, 1.0]))
-    goal = costmap.cell_id(np.array([9.0, 9.0]))
+    start = costmap.cell_id(np.array(layout.charging_station[:2]))  # in the living room
+    goal = costmap.cell_id(np.array([1.5, 1.2]))  # in the hall
     planner = DStarLite(graph, start, goal)
     first = planner.plan()
     assert first is not None
     assert first.cost == astar(graph, start, goal).cost
-    blob_centre = costmap.cell_centre(first.cells[len(first.cells) // 3])
-    angles = np.linspace(0, 2 * np.pi, 16, endpoint=False)
-    blob = blob_centre + 0.1 * np.c_[np.cos(angles), np.sin(angles)]
+    blob = disc_points(costmap.cell_centre(first.cells[len(first.cells) // 3]), 0.1)
     planner.move_to(first.cells[10])
     cells, costs = costmap.mark(blob)
     assert planner.update_costs(cells, costs) > 0

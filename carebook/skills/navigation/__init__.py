@@ -8,9 +8,10 @@
 * :mod:`~.astar` — A* on the same grid, the from-scratch baseline;
 * :mod:`~.parking` — parking-pose selection by task (§4.1.1);
 * :mod:`~.dwa` — the dynamic window approach, the local planner (§4.1.2, Algorithm 1);
-* :mod:`~.synthetic_home` — a seeded floor plan for tests and benchmarks.
+* :mod:`~.navigate` — the navigate skill that drives the robot in :mod:`carebook.home`.
 
-The algorithms work on numpy arrays and import neither pybullet nor matplotlib.
+The algorithms work on numpy arrays and import neither pybullet nor matplotlib; the
+navigate skill reaches pybullet only through the :class:`~carebook.home.Home` it is given.
 """
 
 from carebook.skills.navigation.astar import astar
