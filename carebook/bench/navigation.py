@@ -27,15 +27,19 @@ import argparse
 import json
 import statistics
 import time
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy import ndimage
 
 from carebook.skills.navigation import dwa
 from carebook.skills.navigation.astar import astar
-from carebook.skills.navigation.costmap import Costmap
+from carebook.skills.navigation.costmap import Costmap, disc_points
 from carebook.skills.navigation.dstar_lite import DStarLite
 from carebook.skills.navigation.grid_graph import GridGraph
+from carebook.skills.navigation.navigate import Navigator, door_crossings, home_costmap
+
+if TYPE_CHECKING:
+    from carebook.home.layout import Door
 
 HELP = "D* Lite replanning vs A*, first-plan and DWA step times, navigation success rates"
 
@@ -50,7 +54,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from carebook.home import Home  # pybullet: imported only when the benchmark runs
-    from carebook.skills.navigation.navigate import home_costmap
 
     figures: dict[str, object] = {"seed": args.seed}
     with Home("default", seed=args.seed) as home:
@@ -58,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
         figures["grid"] = list(costmap.shape)
         timings, route = first_plan(costmap, _places(home))
         figures.update(timings)
-        doors = [(d.at, d.width, d.axis) for d in home.layout.doors.values() if not d.exterior]
+        doors = [d for d in home.layout.doors.values() if not d.exterior]
     figures["replanning"] = replanning(costmap, route, doors, args.seed, args.insertions)
     figures["dwa_step_ms"] = dwa_step_time(args.seed)
     if args.pairs:
@@ -118,8 +121,8 @@ def replanning(costmap: Costmap, route: tuple[int, int], doors: list, seed: int,
     start, goal = route
     planner = DStarLite(graph, start, goal)
     base = planner.plan()
-    clearance = ndimage.distance_transform_edt(~costmap.static).ravel() * costmap.resolution
-    metres = np.r_[0.0, np.cumsum(np.hypot(*np.diff(_xy(costmap, base.cells), axis=0).T))]
+    clearance = costmap.static_distance.ravel()
+    metres = np.r_[0.0, np.cumsum(np.hypot(*np.diff(costmap.cell_centre(base.cells), axis=0).T))]
     out: dict[str, object] = {}
     kinds = {"blob": (0.5, 3.0), "blob_anywhere": (0.5, float(metres[-1]) - 0.5), "door": None}
     for kind, span in kinds.items():
@@ -133,8 +136,7 @@ def replanning(costmap: Costmap, route: tuple[int, int], doors: list, seed: int,
                 open_cells = [c for c, m in zip(base.cells, metres, strict=True)
                               if span[0] <= m <= span[1] and clearance[c] > 0.8]
                 centre = costmap.cell_centre(open_cells[int(rng.integers(len(open_cells)))])
-                angles = np.linspace(0.0, 2 * np.pi, 24, endpoint=False)
-                points = centre + rng.uniform(0.05, 0.15) * np.c_[np.cos(angles), np.sin(angles)]
+                points = disc_points(centre, rng.uniform(0.05, 0.15), count=24)
                 robot = start
             planner.move_to(robot)
             planner.plan()  # the robot's plan is up to date when the obstacle appears
@@ -148,24 +150,14 @@ def replanning(costmap: Costmap, route: tuple[int, int], doors: list, seed: int,
     return out
 
 
-def _xy(costmap: Costmap, cells: list[int]) -> np.ndarray:
-    return costmap.cell_to_world(*np.divmod(np.asarray(cells), costmap.shape[1]))
-
-
-def _door_on_path(costmap: Costmap, cells: list[int], metres: np.ndarray, doors: list,
+def _door_on_path(costmap: Costmap, cells: list[int], metres: np.ndarray, doors: list[Door],
                   rng: np.random.Generator) -> tuple[np.ndarray, int]:
     """Points across a doorway the path goes through, and a robot cell before it."""
-    xy = _xy(costmap, cells)
-    crossings = []
-    for at, width, axis in doors:
-        gap = np.hypot(*(xy - np.asarray(at)).T)
-        k = int(np.argmin(gap))
-        if gap[k] < width / 2:
-            crossings.append((k, at, width, axis))
-    k, at, width, axis = crossings[int(rng.integers(len(crossings)))]
-    along = np.linspace(-width / 2 - 0.1, width / 2 + 0.1, 30)
-    points = np.c_[at[0] + along, np.full(30, at[1])] if axis == "x" else np.c_[
-        np.full(30, at[0]), at[1] + along]
+    crossings = door_crossings(doors, costmap.cell_centre(cells))
+    k, door = crossings[int(rng.integers(len(crossings)))]
+    (x, y), along = door.at, np.linspace(-door.width / 2 - 0.1, door.width / 2 + 0.1, 30)
+    points = (np.c_[x + along, np.full(30, y)] if door.axis == "x"
+              else np.c_[np.full(30, x), y + along])
     before = [i for i in range(k) if metres[k] - metres[i] > 1.0] or [0]
     return points, cells[before[int(rng.integers(len(before)))]]
 
@@ -191,13 +183,11 @@ def dwa_step_time(seed: int, points: int = 200, steps: int = 200) -> float:
 def success_rate(layout: str, seed: int, pairs: int) -> dict[str, object]:
     """Navigate between seeded free start/goal poses; count the outcomes."""
     from carebook.home import Home
-    from carebook.skills.navigation.navigate import Navigator
 
     reasons: dict[str, int] = {}
     with Home(layout, seed=seed) as home:
         navigator = Navigator(home)
-        clearance = ndimage.distance_transform_edt(~navigator.costmap.static)
-        room = clearance * navigator.costmap.resolution > 0.45
+        room = navigator.costmap.static_distance > 0.45
         cells = np.flatnonzero(room.ravel() & np.isfinite(navigator.costmap.cost.ravel()))
         indoors = [home.layout.room_at(*navigator.costmap.cell_centre(int(c))) != "outside"
                    for c in cells]

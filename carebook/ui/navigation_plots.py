@@ -57,11 +57,6 @@ def plot_costmap(costmap: Costmap, paths: Sequence[tuple[str, np.ndarray]] = (),
     return fig
 
 
-def cells_to_xy(costmap: Costmap, cells: Sequence[int]) -> np.ndarray:
-    """World coordinates of a path of flat cell ids."""
-    return costmap.cell_to_world(*np.divmod(np.asarray(cells), costmap.shape[1]))
-
-
 def plot_dwa_utility(result: DwaResult, title: str = "") -> Figure:
     """The value ``V = w1 H + w2 S + w3 D`` over the velocity grid, like the seed's Fig. 7.
 

@@ -23,6 +23,7 @@ changes.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -73,11 +74,9 @@ class Costmap:
         self.static = np.asarray(static, dtype=bool).copy()
         self.sensed = np.zeros_like(self.static)
         self.origin = (float(origin[0]), float(origin[1]))
-        self._static_cost = self._inflate(self.static, soft=True)
-        self._static_distance = (
-            ndimage.distance_transform_edt(~self.static) * self.options.resolution
-            if self.static.any() else np.full(self.static.shape, np.inf)
-        )
+        #: ``(rows, cols)`` distance [m] from each cell to the nearest static obstacle.
+        self.static_distance = self._distance(self.static)
+        self._static_cost = self._inflate(self.static_distance)
         self.cost = self._static_cost.copy()
 
     # -- geometry ----------------------------------------------------------------------
@@ -116,9 +115,10 @@ class Costmap:
             raise IndexError(f"point {tuple(np.round(xy[:2], 3))} is outside the cost map")
         return int(row) * cols + int(col)
 
-    def cell_centre(self, cell: int) -> np.ndarray:
-        """World coordinates of the centre of a flat cell id."""
-        return self.cell_to_world(*divmod(int(cell), self.shape[1]))
+    def cell_centre(self, cells: int | Sequence[int] | np.ndarray) -> np.ndarray:
+        """World coordinates of the centre of a flat cell id ``(2,)``, or of each id of a
+        path ``(n, 2)``."""
+        return self.cell_to_world(*np.divmod(np.asarray(cells), self.shape[1]))
 
     def inside(self, row: np.ndarray, col: np.ndarray) -> np.ndarray:
         rows, cols = self.shape
@@ -136,15 +136,23 @@ class Costmap:
 
     # -- inflation ---------------------------------------------------------------------
 
-    def _inflate(self, occupied: np.ndarray, soft: bool) -> np.ndarray:
-        """Traversal costs from an occupancy grid (see the module docstring)."""
-        o = self.options
+    @property
+    def lethal_radius(self) -> float:
+        """Distance [m] to an obstacle below which a cell is lethal (robot radius + margin)."""
+        return self.options.robot_radius + self.options.safety_margin
+
+    def _distance(self, occupied: np.ndarray) -> np.ndarray:
+        """Distance [m] from each cell to the nearest occupied one (``inf`` if none is)."""
         if not occupied.any():
-            return np.ones(occupied.shape)
-        distance = ndimage.distance_transform_edt(~occupied) * o.resolution
-        lethal = o.robot_radius + o.safety_margin
-        cost = np.ones(occupied.shape)
-        if soft and o.inflation_weight > 0:
+            return np.full(occupied.shape, np.inf)
+        return ndimage.distance_transform_edt(~occupied) * self.options.resolution
+
+    def _inflate(self, distance: np.ndarray) -> np.ndarray:
+        """Traversal costs from the distance to the nearest obstacle (see the module
+        docstring)."""
+        o, lethal = self.options, self.lethal_radius
+        cost = np.ones(distance.shape)
+        if o.inflation_weight > 0:
             reach = max(o.inflation_radius, lethal + 1e-9)
             cost += o.inflation_weight * np.clip((reach - distance) / (reach - lethal), 0, 1) ** 2
         cost[distance < lethal] = np.inf
@@ -153,8 +161,8 @@ class Costmap:
     def _refresh(self) -> tuple[np.ndarray, np.ndarray]:
         """Recompute the costs; return the flat ids and new costs of changed cells."""
         cost = self._static_cost.copy()
-        if self.sensed.any():
-            cost[np.isinf(self._inflate(self.sensed, soft=False))] = np.inf
+        if self.sensed.any():  # sensed obstacles: the lethal zone only
+            cost[self._distance(self.sensed) < self.lethal_radius] = np.inf
         changed = np.flatnonzero(cost.ravel() != self.cost.ravel())
         self.cost = cost
         return changed, cost.ravel()[changed]
@@ -211,7 +219,7 @@ class Costmap:
         row, col = self.world_to_cell(hits[hit_mask])
         keep = self.inside(row, col)
         row, col = row[keep], col[keep]
-        new = self._static_distance[row, col] > self.options.static_match  # not a wall again
+        new = self.static_distance[row, col] > self.options.static_match  # not a wall again
         self.sensed[row[new], col[new]] = True
         self.sensed &= ~self.static
         return self._refresh()

@@ -27,7 +27,9 @@ once per navigation from the seed's ±5 cm / ±2°.  The two-step strategies of 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy import ndimage
@@ -44,6 +46,9 @@ from carebook.skills.navigation.parking import (
     largest_clear_spot,
     select_parking,
 )
+
+if TYPE_CHECKING:
+    from carebook.home.layout import Door, Layout
 
 ARM_LINKS = ("turntable", "arm_link_2", "arm_link_3", "arm_link_4", "arm_link_6", "hand",
              "finger_a_tip", "finger_b_tip", "finger_c_tip")
@@ -119,14 +124,20 @@ def home_costmap(home: object, options: CostmapOptions | None = None) -> Costmap
     return Costmap(grid.grid, grid.origin, options)
 
 
-def doors_crossed(layout: object, path: np.ndarray) -> list[str]:
-    """Names of the layout's doors a world path ``(n, 2)`` passes through, in order."""
+def door_crossings(doors: Iterable[Door], path: np.ndarray) -> list[tuple[int, Door]]:
+    """The doors a world path ``(n, 2)`` passes through, in order, each with the index of
+    the path point nearest to it."""
     crossed = []
-    for name, door in layout.doors.items():
+    for door in doors:
         gap = np.hypot(*(np.asarray(path) - np.asarray(door.at)).T)
         if gap.min() < door.width / 2:
-            crossed.append((int(np.argmin(gap)), name))
-    return [name for _, name in sorted(crossed)]
+            crossed.append((int(np.argmin(gap)), door))
+    return sorted(crossed, key=lambda crossing: crossing[0])
+
+
+def doors_crossed(layout: Layout, path: np.ndarray) -> list[str]:
+    """Names of the layout's doors a world path ``(n, 2)`` passes through, in order."""
+    return [door.name for _, door in door_crossings(layout.doors.values(), path)]
 
 
 def robot_footprint(robot: object) -> np.ndarray:
@@ -267,7 +278,7 @@ class Navigator:
             return self._outcome("goal_unreachable", goal, detail="no path in the static map")
         t0, travelled, replans, stops = home.clock.now, 0.0, 1, 0
         cut_since: float | None = None
-        waypoints = self._waypoints(path.cells)
+        waypoints = self.costmap.cell_centre(path.cells)
         trajectory = [np.array(home.robot.base_pose())]
         velocity, next_replan = (0.0, 0.0), t0 + o.replan_period
         polygon = robot_footprint(home.robot)
@@ -291,7 +302,7 @@ class Navigator:
                         return self._end("blocked", goal, t0, travelled, replans, stops,
                                          trajectory, waypoints, accuracy, "path cut")
                 else:
-                    cut_since, waypoints = None, self._waypoints(path.cells)
+                    cut_since, waypoints = None, self.costmap.cell_centre(path.cells)
             remaining = float(np.hypot(*(goal[:2] - believed[:2])))
             if remaining < o.approach_distance:
                 break
@@ -347,9 +358,6 @@ class Navigator:
                 return int(free_r[k] + r0) * cols + int(free_c[k] + c0)
             row, col = self._nearest_free[0][row, col], self._nearest_free[1][row, col]
         return int(row) * cols + int(col)
-
-    def _waypoints(self, cells: list[int]) -> np.ndarray:
-        return self.costmap.cell_to_world(*np.divmod(np.asarray(cells), self.costmap.shape[1]))
 
     def _local_goal(self, waypoints: np.ndarray, believed: np.ndarray) -> np.ndarray:
         """The path point ``lookahead`` metres past the one nearest the robot."""
