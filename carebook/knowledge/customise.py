@@ -175,13 +175,12 @@ def customise(protocol: str, answers: Mapping[str, Any] | None = None, *,
     plugins = tuple(build_plugin(ins, vocabulary, base_domain, base_problem, provided, words)
                     for ins in instructions)
     merged, report = base_domain, MergeReport()
-    renamed: dict[str, str] = {}
+    renamed = report.renamed
     name = f"{base_domain.name}_customised" if plugins else base_domain.name
     for plugin in plugins:
         merged, step = merge_domains(merged, plugin.domain, name)
         report.added += step.added
         report.unified += step.unified
-        report.renamed.update(step.renamed)
         renamed.update(step.renamed)
     merged = wire(merged, [g for p in plugins for g in p.gates],
                   [a.name for a in base_domain.actions])

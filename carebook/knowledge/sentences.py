@@ -219,7 +219,6 @@ class SentenceParser:
             if entry is not None:
                 found.setdefault(entry[0], []).append((entry[1], entry[2]))
         verb = found["verb"][0][0]
-        targets = [*found.get("thing", []), *found.get("contact", [])]
         # the action's target comes first in an action-first form, after the condition
         # contact in "If <contact> is not reachable, <action>"
         action_tree = next(form_tree.find_data("action"))
@@ -237,7 +236,6 @@ class SentenceParser:
                 lambda t: isinstance(t, Token)) if t.type.startswith("CONTACT"))
             contact = self.words.terminals[contact_token.type][1]
             said = f"{self.words.terminals[contact_token.type][2]} {state[1]}"
-        del targets
         return Instruction(sentence, form, verb, target, condition[0], contact, state[0],
                            step[0], said, question)
 

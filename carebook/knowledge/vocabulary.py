@@ -143,12 +143,6 @@ class Vocabulary:
     steps: dict[str, Step]
     calls: dict[str, Atom]
 
-    def thing(self, key: str) -> Thing:
-        return self.things[key]
-
-    def contacts(self) -> list[Thing]:
-        return [t for t in self.things.values() if t.kind == "contact"]
-
 
 def _fail(source: str, message: str) -> VocabularyError:
     return VocabularyError(f"{source}: {message}")

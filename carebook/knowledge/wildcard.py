@@ -155,7 +155,7 @@ def _parts(ins: Instruction, vocabulary: Vocabulary) -> _Parts:
         return _Parts((probe.key, contact), True,
                       after_success=(probe.after_success.step, contact,
                                      probe.after_success.then),
-                      after_fail=(verb.key, thing, "recheck" if then == "recheck" else then))
+                      after_fail=(verb.key, thing, then))
     if verb.sensing:
         assert verb.after_success is not None and verb.after_fail is not None
         return _Parts((verb.key, thing), True,
@@ -332,7 +332,7 @@ class _Builder:
                 self.declare(predicate)
                 out.append(Atom(predicate) if positive else Not(Atom(predicate)))
             return out
-        gate = next(g for g in self.gates)
+        gate = self.gates[0]
         if not gate.types:
             return [Atom(gate.predicate)]
         variables = tuple(TypedName(f"?g{i}", t) for i, t in enumerate(gate.types))

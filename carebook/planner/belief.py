@@ -65,8 +65,7 @@ class BeliefSpace:
         self.task = task
         actions = task.actions
         self.goal_mask = atom_mask(task.goal)
-        goal_literals = literal_masks(task.goal)
-        self.goal_literals = goal_literals
+        self.goal_literals = literal_masks(task.goal)
         uncertain = 0
         for atom in task.unknown:
             uncertain |= 1 << atom
@@ -119,7 +118,6 @@ class BeliefSpace:
         self.group_masks: list[int] = []  # tracked fluents of each group
         self.contradictory = False
         initial_groups: list[frozenset[int]] = []
-        self.initial_counts: list[int] = []  # worlds of every group, tracked or not
         for root in sorted(members, key=lambda r: members[r] & -members[r]):
             full = members[root]
             parts = [c for c, mask in zip(task.constraints, clauses, strict=True)
@@ -131,7 +129,6 @@ class BeliefSpace:
                 self.contradictory |= count == 0
                 continue
             seen = [w & full for w in worlds]
-            self.initial_counts.append(len(seen))
             self.contradictory |= not seen
             self.group_masks.append(tracked)
             initial_groups.append(frozenset(w & tracked for w in seen))

@@ -92,9 +92,6 @@ class PlanGraph:
     def __len__(self) -> int:
         return len(self.nodes)
 
-    def node(self, node_id: str) -> PlanNode:
-        return self.nodes[node_id]
-
     def walk(self) -> Iterator[PlanNode]:
         """Every node once, in breadth-first order from the root."""
         if self.root is None or self.root == GOAL:
