@@ -12,7 +12,6 @@ the *person* moves.
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass
 
@@ -114,11 +113,6 @@ class RouteGraph:
             raise NoRouteError(f"no walking route from {start} ({room_s}) to {goal} ({room_g})") \
                 from None
         return [tuple(p) for p in path]
-
-    def doors_on(self, path: list[tuple]) -> list[str]:
-        """Names of the doors crossed along a path."""
-        return [self.graph.edges[a, b]["door"] for a, b in itertools.pairwise(path)
-                if self.graph.has_edge(a, b) and "door" in self.graph.edges[a, b]]
 
 
 def _inside(poly: list[tuple[float, float]], x: float, y: float) -> bool:

@@ -44,7 +44,6 @@ class RobotOptions:
     camera_fov: float = 58.0  # [deg] vertical field of view (RGB-D sensor)
     camera_near: float = 0.1  # [m]
     camera_far: float = 8.0  # [m]
-    footprint_radius: float = 0.3  # [m] for occupancy inflation by navigation
     dynamic_joints: bool = False  # joints as motors under gravity (needs a fine physics step)
 
 

@@ -21,7 +21,8 @@ def astar(graph: GridGraph, start: int, goal: int) -> GridPath | None:
     Parameters
     ----------
     graph
-        The 8-connected grid; edge costs in metres.
+        The 8-connected grid; edge costs in whole cost units (``ORTHOGONAL`` per cell
+        side of unit cost, see :mod:`~.grid_graph`).
     start, goal
         Flat cell ids.
 

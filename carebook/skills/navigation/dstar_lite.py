@@ -161,16 +161,6 @@ class DStarLite:
                 self.update_vertex(u)
         self.expanded += expanded
 
-    def _min_successor(self, s: int) -> float:
-        """``min_{s' ∈ Succ(s)} (c(s, s') + g(s'))``."""
-        g = self.g
-        best = INF
-        for v, c in zip(self.graph.neighbours[s], self.graph.edge_cost[s], strict=True):
-            value = c + g[v]
-            if value < best:
-                best = value
-        return best
-
     def _insert(self, s: int, key: Key) -> None:
         entry = (key[0], key[1], s)
         self.queued[s] = entry

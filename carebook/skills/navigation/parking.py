@@ -171,11 +171,10 @@ def select_parking(
     points = np.asarray(obstacles, dtype=float).reshape(-1, 2)
     feasible = np.ones(len(candidates), dtype=bool)
     if len(points):
-        nearest, _ = cKDTree(points).query(
-            candidates[:, :2], k=1, distance_upper_bound=o.footprint_radius
-        )
+        tree = cKDTree(points)
+        nearest, _ = tree.query(candidates[:, :2], k=1, distance_upper_bound=o.footprint_radius)
         feasible &= np.isinf(nearest)  # no obstacle point within the footprint radius
-        feasible &= _in_sight(candidates, target, cKDTree(points), o)
+        feasible &= _in_sight(candidates, target, tree, o)
     if is_free is not None:
         feasible &= np.array([is_free(c[:2]) for c in candidates], dtype=bool)
     radius = np.hypot(candidates[:, 0] - target.x, candidates[:, 1] - target.y)
