@@ -66,9 +66,8 @@ class BeliefSpace:
         actions = task.actions
         self.goal_mask = atom_mask(task.goal)
         self.goal_literals = literal_masks(task.goal)
-        uncertain = 0
-        for atom in task.unknown:
-            uncertain |= 1 << atom
+        unknown_mask = sum(1 << a for a in task.unknown)
+        uncertain = unknown_mask
         changed = True
         while changed:  # fluents that a condition on an uncertain fluent may change
             changed = False
@@ -88,16 +87,14 @@ class BeliefSpace:
                 reads = atom_mask(effect.condition) & uncertain
                 if reads:
                     wide.union(reads | effect.add | effect.delete)
-        roots: dict[int, int] = {}
-        for atom in bits(uncertain):
-            roots[wide.find(atom)] = roots.get(wide.find(atom), 0) | 1 << atom
+        roots = wide.members(uncertain)
         self._wide = {atom: roots[wide.find(atom)] for atom in bits(uncertain)}
         deleted = added = 0
         for action in actions:
             for effect in action.effects:
                 deleted |= effect.delete
                 added |= effect.add
-        self._monotone = (~deleted, ~added)  # goal literals no action can undo
+        self.changeable = (deleted, added)  # fluents some action deletes, adds
         self._relevance: dict[int, tuple[int, tuple[int, ...]]] = {}
         self.relevant = self.relevance(0)[0]
         # -- the groups actually tracked --------------------------------------------
@@ -110,11 +107,7 @@ class BeliefSpace:
                 touched = effect.add | effect.delete
                 if reads and touched & self.relevant:
                     narrow.union(reads | touched)
-        members: dict[int, int] = {}
-        for atom in bits(uncertain):
-            root = narrow.find(atom)
-            members[root] = members.get(root, 0) | 1 << atom
-        unknown_mask = sum(1 << a for a in task.unknown)
+        members = narrow.members(uncertain)
         self.group_masks: list[int] = []  # tracked fluents of each group
         self.contradictory = False
         initial_groups: list[frozenset[int]] = []
@@ -189,8 +182,8 @@ class BeliefSpace:
         if self.goal_literals is None:
             return 0
         positive, negative = self.goal_literals
-        keep_true, keep_false = self._monotone
-        return (and_mask & positive & keep_true) | (~or_mask & negative & keep_false)
+        deleted, added = self.changeable
+        return (and_mask & positive & ~deleted) | (~or_mask & negative & ~added)
 
     # -- compiling -------------------------------------------------------------------
     def _compile(self, index: int, action: GroundAction) -> CompiledAction:

@@ -23,7 +23,7 @@ import math
 
 from carebook.planner.belief import Belief, BeliefSpace
 from carebook.planner.grounding import Condition
-from carebook.planner.masks import bits
+from carebook.planner.masks import Components, bits
 
 INFINITY = math.inf
 _MAX_DISJUNCTS = 16
@@ -193,38 +193,24 @@ class RelaxedPlanHeuristic:
             if len(terms) == 1 else [_Relaxation(
                 [*rules, *((0, t, (goal_literal,)) for t in terms)], goal_literal,
                 space.relevant)]
-        added = deleted = 0
-        for action in task.actions:
-            for effect in action.effects:
-                added |= effect.add
-                deleted |= effect.delete
-        self.changeable = (deleted, added)
+        self.changeable = space.changeable
         self.cache: dict[Belief, float] = {}
 
     @staticmethod
     def _components(rules: list[Rule], goal: tuple[int, ...], goal_literal: int,
                     relevant: int) -> list[_Relaxation]:
         """One relaxation per group of linked literals that holds goal literals."""
-        parent: dict[int, int] = {}
-
-        def find(x: int) -> int:
-            root = parent.setdefault(x, x)
-            while root != parent[root]:
-                root = parent[root]
-            parent[x] = root
-            return root
-
+        linked = Components()
         for _, pre, effects in rules:
-            linked = [*pre, *effects]
-            for literal in linked[1:]:
-                parent[find(literal)] = find(linked[0])
+            linked.join([*pre, *effects])
+        find = linked.find
         grouped: dict[int, list[int]] = {}
         for literal in goal:
             grouped.setdefault(find(literal), []).append(literal)
         parts = []
         for root, goals in grouped.items():
             atoms = 0
-            for literal in {*(x for x in parent if find(x) == root), *goals}:
+            for literal in {*(x for x in linked.parent if find(x) == root), *goals}:
                 atoms |= 1 << (literal // 2)
             own = [r for r in rules if find((*r[1], *r[2])[0]) == root]
             parts.append(_Relaxation([*own, (0, tuple(goals), (goal_literal,))],

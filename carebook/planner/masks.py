@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from carebook.planner.grounding import Condition, condition_atoms
 
 
@@ -28,7 +30,7 @@ def literal_masks(condition: Condition) -> tuple[int, int] | None:
 
 
 class Components:
-    """Union-find over fluent indices."""
+    """Union-find over integers (fluent indices, or knowledge literals)."""
 
     def __init__(self) -> None:
         self.parent: dict[int, int] = {}
@@ -41,12 +43,24 @@ class Components:
             self.parent[atom], atom = root, self.parent[atom]
         return root
 
+    def join(self, items: Sequence[int]) -> None:
+        """Put ``items`` in one component (each is added if new)."""
+        for item in items[1:]:
+            self.parent[self.find(item)] = self.find(items[0])
+        if items:
+            self.find(items[0])
+
     def union(self, mask: int) -> None:
-        atoms = bits(mask)
-        for atom in atoms[1:]:
-            self.parent[self.find(atom)] = self.find(atoms[0])
-        if atoms:
-            self.find(atoms[0])
+        """Put the fluents of ``mask`` in one component."""
+        self.join(bits(mask))
+
+    def members(self, mask: int) -> dict[int, int]:
+        """``{root: the fluents of mask in its component}`` for the fluents of ``mask``."""
+        out: dict[int, int] = {}
+        for atom in bits(mask):
+            root = self.find(atom)
+            out[root] = out.get(root, 0) | 1 << atom
+        return out
 
 
 def bits(mask: int) -> list[int]:
