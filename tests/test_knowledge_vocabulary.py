@@ -63,6 +63,14 @@ def test_bad_vocabulary_is_refused_naming_the_file(folder, file, change, message
     assert str(folder) in str(caught.value)
 
 
+def test_a_phrase_with_two_meanings_is_refused(folder):
+    _edit(folder / "words.yaml", lambda d: d["things"].update(
+        {"flask": {"says": ["the bottle"], "type": "bottle"}}))
+    with pytest.raises(VocabularyError, match="means both 'bottle' and 'flask'"):
+        parse_sentence("If the reminder fails, find the bottle.",
+                       load_vocabulary("medication", folder))
+
+
 def test_unknown_protocol():
     with pytest.raises(VocabularyError, match="known: medication, wandering"):
         load_vocabulary("cooking")

@@ -27,7 +27,7 @@ from lark import Lark, Token, Tree
 from lark.exceptions import LarkError, UnexpectedInput
 
 from carebook.knowledge.errors import AnswerError
-from carebook.knowledge.vocabulary import Vocabulary
+from carebook.knowledge.vocabulary import Vocabulary, VocabularyError
 
 MAX_LENGTH = 200  # [characters] longest sentence accepted
 ALLOWED = re.compile(r"[A-Za-z ,.']*\Z")
@@ -100,7 +100,7 @@ def _generated(vocabulary: Vocabulary) -> _Words:
     def add(category: str, prefix: str, key: str, phrase: str, *rule_names: str) -> None:
         owner = seen.setdefault((prefix, phrase), key)
         if owner != key:
-            raise ValueError(f"phrase {phrase!r} means both '{owner}' and '{key}'")
+            raise VocabularyError(f"phrase {phrase!r} means both '{owner}' and '{key}'")
         name = f"{prefix}_{len(terminals)}"
         terminals[name] = (category, key, phrase)
         for rule in rule_names:

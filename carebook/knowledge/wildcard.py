@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 from carebook.knowledge.formulas import atoms, extend
 from carebook.knowledge.sentences import Instruction
-from carebook.knowledge.vocabulary import SLUG, Thing, Vocabulary
+from carebook.knowledge.vocabulary import SLUG, Thing, Vocabulary, VocabularyError
 from carebook.pddl import (
     Atom,
     Domain,
@@ -193,7 +193,7 @@ class _Builder:
     def declare(self, name: str) -> PredicateDecl:
         decl = self.base.predicate(name)
         if decl is None:
-            raise ValueError(f"protocol data names predicate '{name}', which the baseline "
+            raise VocabularyError(f"protocol data names predicate '{name}', which the baseline "
                              f"domain '{self.base.name}' does not declare")
         self.predicates[name] = decl
         self.types.update(p.type for p in decl.params)
@@ -282,7 +282,7 @@ class _Builder:
             step = v.steps[ins.step]
             first = self.base.action(step.actions[0])
             if first is None:
-                raise ValueError(f"step '{step.key}' names unknown action {step.actions[0]}")
+                raise VocabularyError(f"step '{step.key}' names unknown action {step.actions[0]}")
             gate = f"{x}_before_{step.key}"
             self.predicates[gate] = PredicateDecl(gate)
             self.gates.append(Gate(gate, None, (), (), step.actions))
@@ -300,7 +300,7 @@ class _Builder:
             str(ins.condition)].fact
         decl = self.declare(fact.predicate)
         if len(decl.params) != len(fact.args):
-            raise ValueError(f"protocol data: fact {fact} does not match {decl.name}'s arity")
+            raise VocabularyError(f"protocol data: fact {fact} does not match {decl.name}'s arity")
         variables = tuple(TypedName(f"?at{i}", p.type) for i, p in enumerate(decl.params))
         names = tuple(p.name for p in variables)
         gate = f"{x}_past"
