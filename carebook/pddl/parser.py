@@ -3,7 +3,8 @@
 The grammar is ``grammar.lark`` (LALR(1), contextual lexer).  The transformer runs inline,
 while lark reduces, so no parse tree is built and deeply nested formulas need no
 recursion.  Every node gets ``pos``; finer places (the name, each argument, each type of
-a node) are kept in a :class:`~carebook.pddl.checks.Spots` table for the semantic checks.
+a node) are kept in a :class:`~carebook.pddl.checks.Spots` table for the semantic checks;
+syntax errors are put in words by :mod:`carebook.pddl.syntax_errors`.
 
 Seed 000, "A Knowledge-engineering-enhanced AI planner": Figure 2 (domain fragment),
 Figure 3 (problem, printed with ``(: domain ...)``) and Figure 9 (the wildcard template,
@@ -21,7 +22,7 @@ from importlib import resources
 from typing import Any, NamedTuple
 
 from lark import Lark, Token, Transformer
-from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+from lark.exceptions import LarkError, UnexpectedInput
 
 from carebook.pddl.checks import Spots, check_domain, check_problem
 from carebook.pddl.errors import PddlError
@@ -41,6 +42,7 @@ from carebook.pddl.model import (
     Unknown,
     When,
 )
+from carebook.pddl.syntax_errors import syntax_error
 from carebook.pddl.writer import write_formula
 
 __all__ = ["load_domain", "load_problem", "parse_domain", "parse_problem"]
@@ -241,88 +243,6 @@ def _lark() -> Lark:
     )
 
 
-# -- syntax errors in words ------------------------------------------------------------
-
-_WORDS = {
-    "LP": "'('", "RPAR": "')'", "NAME": "a name", "VARIABLE": "a variable such as ?x",
-    "MINUS": "'-'", "COMMA": "','", "REQ_KEY": "a requirement such as :typing",
-    "$END": "the end of the file", "<END-OF-FILE>": "the end of the file",
-}
-
-
-def _word(terminal: str) -> str:
-    if terminal in _WORDS:
-        return _WORDS[terminal]
-    if terminal.startswith("K_"):
-        return f"':{terminal[2:].lower()}'"
-    return f"'{terminal.strip('_').lower()}'"
-
-
-def _expected(terminals: set[str] | frozenset[str]) -> str:
-    order = {name: i for i, name in enumerate(_WORDS)}
-    words = list(dict.fromkeys(
-        _word(t) for t in sorted(terminals, key=lambda t: (order.get(t, -1), t))))
-    if len(words) <= 1:
-        return "".join(words) or "nothing more"
-    return ", ".join(words[:-1]) + " or " + words[-1]
-
-
-def _unclosed(stack: Any) -> Token | None:
-    """The innermost '(' on lark's value stack that no shifted ')' matches yet."""
-    opened: list[Token] = []
-    for item in stack or ():
-        if isinstance(item, Token) and item.type == "LP":
-            opened.append(item)
-        elif isinstance(item, Token) and item.type == "RPAR" and opened:
-            opened.pop()
-    return opened[-1] if opened else None
-
-
-def _describe(token: Token) -> str:
-    if token.type == "NAME":
-        return f"name '{token}'"
-    if token.type == "VARIABLE":
-        return f"variable '{token}'"
-    return f"'{token}'"
-
-
-def _hint(token: Token, start: str) -> str:
-    if token.type == "_PROBLEM" and start == "domain":
-        return " (this is a problem, not a domain)"
-    if token.type == "_DOMAIN" and start == "problem":
-        return " (this is a domain, not a problem)"
-    return ""
-
-
-def _syntax_error(err: UnexpectedInput, text: str, file: str, start: str) -> PddlError:
-    """Translate a lark error into a located :class:`PddlError` saying what was expected."""
-    if isinstance(err, UnexpectedToken):
-        token, expected = err.token, _expected(err.expected)
-        if token.type == "$END":
-            lp = _unclosed(getattr(err.state, "value_stack", None))
-            if lp is not None:
-                return PddlError(
-                    f"unexpected end of file: the '(' opened here is never closed "
-                    f"(expected {expected})", file, lp.line, lp.column,
-                )
-            return PddlError(
-                f"unexpected end of file, expected {expected}", file, token.line or 1,
-                token.column or 1,
-            )
-        return PddlError(
-            f"unexpected {_describe(token)}, expected {expected}{_hint(token, start)}",
-            file, token.line, token.column,
-        )
-    if isinstance(err, UnexpectedCharacters):
-        char = text[err.pos_in_stream] if 0 <= err.pos_in_stream < len(text) else "?"
-        return PddlError(
-            f"unexpected character {char!r}, expected {_expected(err.allowed or set())}",
-            file, err.line, err.column,
-        )
-    return PddlError(f"cannot read this PDDL: {err}", file, getattr(err, "line", None),
-                     getattr(err, "column", None))
-
-
 def _parse(text: str, file: str, start: str) -> tuple[Any, Spots]:
     if isinstance(text, bytes | bytearray):
         try:
@@ -334,7 +254,7 @@ def _parse(text: str, file: str, start: str) -> tuple[Any, Spots]:
     try:
         return _lark().parse(text, start=start), spots
     except UnexpectedInput as err:
-        raise _syntax_error(err, text, file, start) from None
+        raise syntax_error(err, text, file, start) from None
     except LarkError as err:
         raise PddlError(f"cannot read this PDDL: {err}", file) from None
     finally:
