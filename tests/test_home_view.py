@@ -131,6 +131,17 @@ def test_cli_reports_a_bad_layout(tmp_path: Path, capsys: pytest.CaptureFixture)
     assert not (tmp_path / "x.html").exists()
 
 
+@pytest.mark.parametrize(("option", "message"), [
+    (["--script", "nonsense"], "unknown scenario 'nonsense'"),
+    (["--start", "7pm"], "expected a time of day HH:MM"),
+])
+def test_cli_reports_a_bad_scenario_or_time(option: list[str], message: str,
+                                            capsys: pytest.CaptureFixture) -> None:
+    assert main(["home", *option]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+
+
 def test_timeline_plots_sensor_periods(home: Home) -> None:
     t0 = home.clock.now
     home.advance(120)

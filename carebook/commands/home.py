@@ -16,8 +16,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--run", metavar="MINUTES", type=float, default=0.0,
                         help="run the home for this many simulated minutes (animated in --html)")
     parser.add_argument("--script", help="scripted scenario, e.g. opens_door_2200")
-    parser.add_argument("--camera", default="overview", help="camera preset: top, overview, "
-                        "robot_eye")
+    parser.add_argument("--camera", default="overview", choices=("top", "overview", "robot_eye"),
+                        help="camera preset of the 3D view (default overview)")
     parser.add_argument("--map-xml", metavar="PATH", help="write the semantic map as XML")
 
 

@@ -21,7 +21,8 @@ Building
     behaviour="early" | "middle" | "late", script=None | scenario name | [Intention],
     options=HomeOptions())`` — owns one pybullet DIRECT client; ``close()`` or use
     as a context manager.  ``load_layout(name_or_path) -> Layout``,
-    ``available_layouts()``, :class:`LayoutError` (names file and field).
+    ``available_layouts()``; an unknown scenario, profile or time raises
+    :class:`HomeError`, a malformed layout :class:`LayoutError` (names file and field).
 Time
     ``home.clock`` (:class:`Clock`: ``now`` [s since midnight of day 0],
     ``time_of_day``), ``home.schedule`` (:class:`Schedule`: ``is_night(t)``,
@@ -80,6 +81,7 @@ from carebook.home.behaviour import (
     scenario,
 )
 from carebook.home.clock import Clock, Schedule, format_time, parse_time
+from carebook.home.errors import HomeError
 from carebook.home.grid import OccupancyGrid, occupancy_grid
 from carebook.home.layout import Layout, LayoutError, available_layouts, load_layout
 from carebook.home.paths import NoRouteError, RouteGraph
@@ -91,9 +93,9 @@ from carebook.home.world import Home, HomeOptions
 
 __all__ = [
     "ARM_CHAIN", "FINGERTIPS", "PROFILES", "SCENARIOS", "BehaviourProfile", "CameraImage",
-    "Clock", "Delay", "Dropout", "Home", "HomeOptions", "Hub", "Intention", "LaserScan",
-    "Layout", "LayoutError", "Location", "NoRouteError", "OccupancyGrid", "ParkingPose", "Person",
-    "PersonEvent", "Robot", "RobotOptions", "RouteGraph", "Schedule", "SemanticMap",
-    "SensorEvent", "SensorOptions", "Stuck", "available_layouts", "format_time",
+    "Clock", "Delay", "Dropout", "Home", "HomeError", "HomeOptions", "Hub", "Intention",
+    "LaserScan", "Layout", "LayoutError", "Location", "NoRouteError", "OccupancyGrid",
+    "ParkingPose", "Person", "PersonEvent", "Robot", "RobotOptions", "RouteGraph", "Schedule",
+    "SemanticMap", "SensorEvent", "SensorOptions", "Stuck", "available_layouts", "format_time",
     "load_layout", "make_routine", "occupancy_grid", "parse_time", "scenario",
 ]

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from carebook.home.clock import DAY, Schedule, parse_time
+from carebook.home.errors import HomeError
 
 #: Activities a person can intend; ``visit:<spot>`` walks to a named spot.
 ACTIVITIES = ("take_medication", "go_to_door", "go_to_bed", "sit")
@@ -59,7 +60,7 @@ def profile(name: str | BehaviourProfile) -> BehaviourProfile:
     try:
         return PROFILES[name]
     except KeyError:
-        raise KeyError(f"unknown behaviour profile {name!r}; choose from {sorted(PROFILES)}") \
+        raise HomeError(f"unknown behaviour profile {name!r}; choose from {sorted(PROFILES)}") \
             from None
 
 
@@ -121,4 +122,4 @@ def scenario(name: str) -> list[Intention]:
     try:
         return list(SCENARIOS[name])
     except KeyError:
-        raise KeyError(f"unknown scenario {name!r}; choose from {sorted(SCENARIOS)}") from None
+        raise HomeError(f"unknown scenario {name!r}; choose from {sorted(SCENARIOS)}") from None

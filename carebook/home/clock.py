@@ -14,17 +14,26 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from carebook.home.errors import HomeError
+
 DAY = 86_400.0  # [s]
 
 
 def parse_time(text: str | float) -> float:
-    """``"20:00"`` or ``"20:00:30"`` -> seconds since midnight; numbers pass through."""
+    """``"20:00"`` or ``"20:00:30"`` -> seconds since midnight; numbers pass through.
+
+    Raises
+    ------
+    HomeError
+        If ``text`` is not a time of day ``HH:MM`` or ``HH:MM:SS``.
+    """
     if isinstance(text, int | float):
         return float(text)
-    parts = [int(p) for p in str(text).split(":")]
-    while len(parts) < 3:
-        parts.append(0)
-    hours, minutes, seconds = parts[:3]
+    parts = str(text).split(":")
+    if not (len(parts) in (2, 3) and all(p.isdigit() for p in parts)
+            and int(parts[0]) < 24 and all(int(p) < 60 for p in parts[1:])):
+        raise HomeError(f"expected a time of day HH:MM or HH:MM:SS, got {text!r}")
+    hours, minutes, seconds = (int(p) for p in [*parts, "0"][:3])
     return float(hours * 3600 + minutes * 60 + seconds)
 
 

@@ -22,13 +22,13 @@ from typing import Any
 
 import yaml
 
-from carebook.errors import CarebookError
+from carebook.home.errors import HomeError
 from carebook.resources import asset_path
 
 OUTSIDE = "outside"  #: the pseudo-room beyond an exterior door
 
 
-class LayoutError(CarebookError):
+class LayoutError(HomeError):
     """A home layout file is malformed; names the file and the field."""
 
     def __init__(self, file: str | Path, field: str, message: str) -> None:

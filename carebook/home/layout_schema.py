@@ -11,6 +11,8 @@ import math
 from pathlib import Path
 from typing import Any
 
+from carebook.home.clock import parse_time
+from carebook.home.errors import HomeError
 from carebook.home.layout import (
     OUTSIDE,
     Door,
@@ -111,7 +113,9 @@ def parse_layout(data: Any, path: Path) -> Layout:
     night = schedule.names("night", ["21:00", "07:00"])
     for key, times in (("medication", medication), ("night", night)):
         for t in times:
-            if not _is_clock_time(t):
+            try:
+                parse_time(t)
+            except HomeError:
                 schedule.fail(key, f"expected HH:MM times, got {t!r}")
     if len(night) != 2:
         schedule.fail("night", "expected [start, end]")
@@ -125,12 +129,6 @@ def parse_layout(data: Any, path: Path) -> Layout:
         if layout.room_at(*xy) == OUTSIDE and name != OUTSIDE and not name.startswith(OUTSIDE):
             spot_fields.sub(name).fail("at", f"{xy} is not inside any room")
     return layout
-
-
-def _is_clock_time(text: str) -> bool:
-    parts = text.split(":")
-    return (len(parts) in (2, 3) and all(p.isdigit() for p in parts)
-            and int(parts[0]) < 24 and all(int(p) < 60 for p in parts[1:]))
 
 
 def _rooms(fields: _Fields) -> dict[str, Room]:
