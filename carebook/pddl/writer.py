@@ -30,6 +30,7 @@ __all__ = ["write_domain", "write_formula", "write_problem"]
 
 _WIDTH = 88  # formulas that fit in this many columns stay on one line
 _STEP = "  "
+_HEAD = {And: "and", Or: "or", OneOf: "oneof"}
 
 
 def _typed_groups(names: tuple[TypedName, ...] | list[TypedName]) -> list[str]:
@@ -59,8 +60,7 @@ def _flat(f: Formula) -> str:
     if isinstance(f, Unknown):
         return f"(unknown {_flat(f.atom)})"
     if isinstance(f, And | Or | OneOf):
-        head = {And: "and", Or: "or", OneOf: "oneof"}[type(f)]
-        return "(" + " ".join([head, *(_flat(p) for p in f.parts)]) + ")"
+        return "(" + " ".join([_HEAD[type(f)], *(_flat(p) for p in f.parts)]) + ")"
     if isinstance(f, Forall):
         return f"(forall ({_typed(f.params)}) {_flat(f.body)})"
     if isinstance(f, When):
@@ -79,9 +79,8 @@ def write_formula(f: Formula, indent: int = 0) -> str:
         return flat
     pad = " " * (indent + len(_STEP))
     if isinstance(f, And | Or | OneOf):
-        head = {And: "and", Or: "or", OneOf: "oneof"}[type(f)]
         parts = [pad + write_formula(p, len(pad)) for p in f.parts]
-        return "(" + head + "\n" + "\n".join(parts) + ")"
+        return "(" + _HEAD[type(f)] + "\n" + "\n".join(parts) + ")"
     if isinstance(f, Not):
         return "(not " + write_formula(f.arg, indent + 5) + ")"
     if isinstance(f, Unknown):

@@ -9,6 +9,7 @@ validator, executive and exporter reads (DESIGN, "Contracts between rooms": Plan
 from __future__ import annotations
 
 import json
+from collections import deque
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from functools import cache
@@ -96,9 +97,9 @@ class PlanGraph:
         """Every node once, in breadth-first order from the root."""
         if self.root is None or self.root == GOAL:
             return
-        seen, queue = {self.root}, [self.root]
+        seen, queue = {self.root}, deque([self.root])
         while queue:
-            node = self.nodes[queue.pop(0)]
+            node = self.nodes[queue.popleft()]
             yield node
             for _, child in node.successors():
                 if child != GOAL and child not in seen:
