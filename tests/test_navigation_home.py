@@ -8,12 +8,8 @@ import numpy as np
 import pytest
 
 from carebook.home import Home
-from carebook.skills.navigation.navigate import (
-    LocalisationError,
-    NavigationOptions,
-    Navigator,
-    robot_footprint,
-)
+from carebook.skills.navigation.home_geometry import robot_footprint
+from carebook.skills.navigation.navigate import LocalisationError, NavigationOptions, Navigator
 from carebook.skills.navigation.parking import ParkingOptions
 
 

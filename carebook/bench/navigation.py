@@ -36,7 +36,8 @@ from carebook.skills.navigation.astar import astar
 from carebook.skills.navigation.costmap import Costmap, disc_points
 from carebook.skills.navigation.dstar_lite import DStarLite
 from carebook.skills.navigation.grid_graph import GridGraph
-from carebook.skills.navigation.navigate import Navigator, door_crossings, home_costmap
+from carebook.skills.navigation.home_geometry import door_crossings, home_costmap
+from carebook.skills.navigation.navigate import Navigator
 
 if TYPE_CHECKING:
     from carebook.home.layout import Door

@@ -17,6 +17,7 @@ from matplotlib.figure import Figure
 
 from carebook.skills.navigation.costmap import Costmap
 from carebook.skills.navigation.dwa import DwaResult
+from carebook.skills.navigation.navigate import NavigationOutcome
 from carebook.skills.navigation.parking import ParkingResult
 
 
@@ -104,7 +105,8 @@ def plot_parking(results: Sequence[ParkingResult], costmap: Costmap | None = Non
     return fig
 
 
-def plot_drive(costmap: Costmap, outcomes: Sequence[object], title: str = "") -> Figure:
+def plot_drive(costmap: Costmap, outcomes: Sequence[NavigationOutcome], title: str = ""
+               ) -> Figure:
     """Trajectories of navigate outcomes over the cost map, with their end poses."""
     fig = Figure(figsize=(6, 6))
     ax = fig.add_subplot()

@@ -1,8 +1,8 @@
 """The navigate skill: D* Lite + DWA driving the robot in the simulated home (seed 001 §4.1).
 
 :class:`Navigator` wraps one :class:`carebook.home.Home`.  Its cost map is the home's
-top-down occupancy grid inflated by the robot's footprint (:func:`home_costmap`).  A
-navigation
+top-down occupancy grid inflated by the robot's footprint
+(:func:`~.home_geometry.home_costmap`).  A navigation
 
 1. chooses the parking pose for the task (:mod:`~.parking`) — next to the person, in
    front of a table or shelf, or at the charging station — trying candidates closest
@@ -27,7 +27,6 @@ once per navigation from the seed's ±5 cm / ±2°.  The two-step strategies of 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
@@ -35,9 +34,10 @@ import numpy as np
 from scipy import ndimage
 
 from carebook.skills.navigation import dwa
-from carebook.skills.navigation.costmap import Costmap, CostmapOptions, disc_points
+from carebook.skills.navigation.costmap import CostmapOptions, disc_points
 from carebook.skills.navigation.dstar_lite import DStarLite
 from carebook.skills.navigation.grid_graph import GridGraph
+from carebook.skills.navigation.home_geometry import home_costmap, robot_footprint
 from carebook.skills.navigation.parking import (
     ParkingOptions,
     ParkingResult,
@@ -48,11 +48,7 @@ from carebook.skills.navigation.parking import (
 )
 
 if TYPE_CHECKING:
-    from carebook.home.layout import Door, Layout
-
-ARM_LINKS = ("turntable", "arm_link_2", "arm_link_3", "arm_link_4", "arm_link_6", "hand",
-             "finger_a_tip", "finger_b_tip", "finger_c_tip")
-BASE_RADIUS = 0.27  # [m] the URDF base cylinder
+    from carebook.home import Home
 
 
 @dataclass(frozen=True)
@@ -117,42 +113,6 @@ class NavigationOutcome:
         return self.reason == "succeeded"
 
 
-def home_costmap(home: object, options: CostmapOptions | None = None) -> Costmap:
-    """The cost map of a :class:`carebook.home.Home` from its top-down occupancy grid."""
-    options = options or CostmapOptions()
-    grid = home.occupancy_grid(resolution=options.resolution)
-    return Costmap(grid.grid, grid.origin, options)
-
-
-def door_crossings(doors: Iterable[Door], path: np.ndarray) -> list[tuple[int, Door]]:
-    """The doors a world path ``(n, 2)`` passes through, in order, each with the index of
-    the path point nearest to it."""
-    crossed = []
-    for door in doors:
-        gap = np.hypot(*(np.asarray(path) - np.asarray(door.at)).T)
-        if gap.min() < door.width / 2:
-            crossed.append((int(np.argmin(gap)), door))
-    return sorted(crossed, key=lambda crossing: crossing[0])
-
-
-def doors_crossed(layout: Layout, path: np.ndarray) -> list[str]:
-    """Names of the layout's doors a world path ``(n, 2)`` passes through, in order."""
-    return [door.name for _, door in door_crossings(layout.doors.values(), path)]
-
-
-def robot_footprint(robot: object) -> np.ndarray:
-    """The robot's convex floor polygon in its own frame: base and current arm pose."""
-    k = np.arange(12)
-    base = BASE_RADIUS / math.cos(math.pi / 12) * np.c_[np.cos(k * math.pi / 6),
-                                                       np.sin(k * math.pi / 6)]
-    x, y, yaw = robot.base_pose()
-    links = np.array([robot.link_pose(name)[0][:2] for name in ARM_LINKS])
-    local = dwa.to_robot_frame(np.array([x, y, yaw]), links)
-    ring = 0.05 * np.c_[np.cos(k[::3] * math.pi / 6), np.sin(k[::3] * math.pi / 6)]
-    arm = (local[:, None, :] + ring[None, :, :]).reshape(-1, 2)
-    return dwa.robot_polygon(base, arm)
-
-
 class Navigator:
     """The navigate skill on one home (see the module docstring).
 
@@ -165,7 +125,7 @@ class Navigator:
         Rates, tolerances, sub-options and the injected localisation error.
     """
 
-    def __init__(self, home: object, options: NavigationOptions | None = None) -> None:
+    def __init__(self, home: Home, options: NavigationOptions | None = None) -> None:
         self.home = home
         self.options = options or NavigationOptions()
         self.costmap = home_costmap(home, self.options.costmap)
