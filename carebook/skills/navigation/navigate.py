@@ -27,6 +27,7 @@ once per navigation from the seed's ±5 cm / ±2°.  The two-step strategies of 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
@@ -146,11 +147,6 @@ class Navigator:
                                self.options.parking.facing_sector, radius=0.3)
         return self.approach(target)
 
-    def _person_outline(self) -> np.ndarray:
-        """Points on a 0.25 m circle around the person (their pose P_h is known, §3.3)."""
-        x, y = (float(v) for v in self.home.person.position[:2])
-        return disc_points((x, y), 0.25)
-
     def go_to_furniture(self, name: str, task: ParkingTask = ParkingTask.SURFACE
                         ) -> NavigationOutcome:
         """Park in front of a table, shelf or counter (within the detection range)."""
@@ -167,29 +163,31 @@ class Navigator:
     def approach_for_grasp(self, surface: str, obj: str) -> list[NavigationOutcome]:
         """Two-step grasp parking (§4.1.1): in front of the surface, then within reach
         of the object once it is seen (its simulated position stands in for detection)."""
-        first = self.go_to_furniture(surface, ParkingTask.SURFACE)
-        if not first.succeeded:
-            return [first]
-        x, y = (float(v) for v in self.home.object_position(obj)[:2])
-        target = ParkingTarget(x, y, 0.0, ParkingTask.GRASP, math.pi,
-                               radius=self._surface_reach(surface, x, y))
-        return [first, self.approach(target, accuracy=(self.options.grasp_accuracy,
-                                                       self.options.grasp_yaw_accuracy))]
+        return self._two_step(surface, ParkingTask.GRASP,
+                              lambda: self.home.object_position(obj)[:2])
 
     def approach_for_release(self, surface: str) -> list[NavigationOutcome]:
         """Two-step release parking (§4.1.1): in front of the surface, then within reach
         of the centre of its largest clear part."""
+        def clear_spot() -> np.ndarray:
+            outline = np.array(self.home.layout.furniture[surface].footprint())
+            names = self.home.semantic_map.objects_on(surface)
+            objects = np.array([self.home.object_position(n)[:2] for n in names]).reshape(-1, 2)
+            return largest_clear_spot(outline, objects)
+
+        return self._two_step(surface, ParkingTask.RELEASE, clear_spot)
+
+    def _two_step(self, surface: str, task: ParkingTask,
+                  spot: Callable[[], np.ndarray]) -> list[NavigationOutcome]:
+        """Park in front of ``surface``; once there, park for ``task`` within reach of the
+        point ``spot()`` looked up then, with the accuracy grasping needs."""
         first = self.go_to_furniture(surface, ParkingTask.SURFACE)
         if not first.succeeded:
             return [first]
-        outline = np.array(self.home.layout.furniture[surface].footprint())
-        names = self.home.semantic_map.objects_on(surface)
-        objects = np.array([self.home.object_position(n)[:2] for n in names]).reshape(-1, 2)
-        x, y = largest_clear_spot(outline, objects)
-        target = ParkingTarget(float(x), float(y), 0.0, ParkingTask.RELEASE, math.pi,
-                               radius=self._surface_reach(surface, x, y))
-        return [first, self.approach(target, accuracy=(self.options.grasp_accuracy,
-                                                       self.options.grasp_yaw_accuracy))]
+        x, y = (float(v) for v in spot())
+        target = ParkingTarget(x, y, 0.0, task, math.pi, radius=self._surface_reach(surface, x, y))
+        o = self.options
+        return [first, self.approach(target, accuracy=(o.grasp_accuracy, o.grasp_yaw_accuracy))]
 
     def _surface_reach(self, surface: str, x: float, y: float) -> float:
         """Distance from an object to the far edge of the surface it stands on: the
@@ -197,13 +195,12 @@ class Navigator:
         corners = np.array(self.home.layout.furniture[surface].footprint())
         return float(np.max(np.hypot(corners[:, 0] - x, corners[:, 1] - y))) + 0.05
 
-    def approach(self, target: ParkingTarget, extra_obstacles: np.ndarray | None = None,
+    def approach(self, target: ParkingTarget,
                  accuracy: tuple[float, float] | None = None) -> NavigationOutcome:
         """Select the parking pose for ``target`` and drive there; when the way to a
         candidate is unreachable or stays cut, try the next closest one."""
-        obstacles = np.vstack([self._static_points, self._person_outline()])
-        if extra_obstacles is not None:
-            obstacles = np.vstack([obstacles, extra_obstacles])
+        person = disc_points(self.home.person.position, 0.25)  # pose P_h is known (§3.3)
+        obstacles = np.vstack([self._static_points, person])
         robot_xy = np.array(self.home.robot.base_pose()[:2])
         result = select_parking(target, robot_xy, obstacles, self.options.parking,
                                 is_free=self.costmap.is_free)
@@ -295,7 +292,7 @@ class Navigator:
         x, y, yaw = self.home.robot.base_pose()
         lateral, rotational = self._bias
         return np.array([x - lateral * math.sin(yaw), y + lateral * math.cos(yaw),
-                         math.atan2(math.sin(yaw + rotational), math.cos(yaw + rotational))])
+                         _wrap(yaw + rotational)])
 
     def _sense(self, planner: DStarLite, believed: np.ndarray, scan: object) -> None:
         """Fold a laser scan into the cost map and hand the changed cells to D* Lite."""
@@ -337,7 +334,7 @@ class Navigator:
             if remaining < o.goal_tolerance:
                 break
             bearing = math.atan2(gap[1], gap[0])
-            error = math.atan2(math.sin(bearing - believed[2]), math.cos(bearing - believed[2]))
+            error = _wrap(bearing - believed[2])
             if abs(error) > math.radians(5.0):
                 if remaining < 2 * o.goal_tolerance:
                     break  # not worth a spin for a few millimetres
@@ -359,8 +356,7 @@ class Navigator:
     def _turn_to(self, yaw: float) -> None:
         o = self.options
         for _ in range(int(2 * math.pi / (o.dwa.max_yaw_rate * o.control_period)) + 20):
-            error = math.atan2(math.sin(yaw - self.believed_pose()[2]),
-                               math.cos(yaw - self.believed_pose()[2]))
+            error = _wrap(yaw - self.believed_pose()[2])
             if abs(error) < o.heading_tolerance:
                 break
             rate = float(np.clip(2.0 * error, -o.dwa.max_yaw_rate, o.dwa.max_yaw_rate))
@@ -384,7 +380,7 @@ class Navigator:
         true = np.array(self.home.robot.base_pose())
         if reason == "succeeded":
             off = float(np.hypot(*(true[:2] - goal[:2])))
-            turn = abs(math.atan2(math.sin(true[2] - goal[2]), math.cos(true[2] - goal[2])))
+            turn = abs(_wrap(true[2] - goal[2]))
             if off > accuracy[0] or turn > accuracy[1]:
                 reason = "localisation_error"
                 detail = f"parked {off * 100:.1f} cm and {math.degrees(turn):.1f}° off"
@@ -398,3 +394,8 @@ class Navigator:
         return NavigationOutcome(reason, np.asarray(goal, dtype=float), pose,
                                  self.believed_pose(), 0.0, 0.0, 0, 0, pose[None, :],
                                  np.zeros((0, 2)), detail, parking)
+
+
+def _wrap(angle: float) -> float:
+    """``angle`` [rad] wrapped into ``[-π, π]``."""
+    return math.remainder(angle, math.tau)
