@@ -83,8 +83,7 @@ def test_hand_goes_to_the_mouth() -> None:
         heights = []
         home.on_step(lambda h: heights.append(h.person.hand[2]))
         home.advance(60)
-        if home.person.events("could_not_find_pill_box"):  # the 5 % draw
-            pytest.skip("this seed's person did not find the pill box")
+        assert not home.person.events("could_not_find_pill_box")  # seed 2 misses the 5 % draw
         assert max(heights) > 1.4  # the mouth is at 1.5 m
         assert home.person.events("took_medication")
 

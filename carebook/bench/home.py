@@ -12,6 +12,7 @@ import argparse
 import json
 import statistics
 import time
+from collections.abc import Callable
 
 import carebook
 
@@ -60,20 +61,12 @@ def measure(seed: int = 0, steps: int | None = None) -> dict:
         figures["steps_per_s"] = steps / elapsed
         figures["sim_seconds_per_s"] = steps * home.options.dt / elapsed
         figures["person_walks"] = k
-        frames = []
-        for _ in range(3 if small else 10):
-            t0 = time.perf_counter()
-            home.robot.camera_image(home.clock.now)
-            frames.append(time.perf_counter() - t0)
-        figures["camera_frame_ms"] = 1000 * statistics.median(frames)
+        figures["camera_frame_ms"] = _median_ms(lambda: home.robot.camera_image(home.clock.now),
+                                                3 if small else 10)
         figures["camera_size"] = [home.robot.options.camera_width,
                                   home.robot.options.camera_height]
-        scans = []
-        for _ in range(10 if small else 100):
-            t0 = time.perf_counter()
-            home.robot.laser_scan(home.clock.now)
-            scans.append(time.perf_counter() - t0)
-        figures["laser_scan_ms"] = 1000 * statistics.median(scans)
+        figures["laser_scan_ms"] = _median_ms(lambda: home.robot.laser_scan(home.clock.now),
+                                              10 if small else 100)
     with Home("default", seed=seed, start="19:00", behaviour="late") as home:
         t0 = time.perf_counter()
         home.advance(4 * 3600)  # a drawn evening: doses, bedtime, maybe the door
@@ -82,6 +75,16 @@ def measure(seed: int = 0, steps: int | None = None) -> dict:
     figures["meets_targets"] = bool(max(figures["build_s"].values()) <= TARGET_BUILD
                                     and figures["steps_per_s"] >= TARGET_STEPS)
     return figures
+
+
+def _median_ms(call: Callable[[], object], repeats: int) -> float:
+    """Median wall-clock time of ``call()`` over ``repeats`` calls [ms]."""
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - t0)
+    return 1000 * statistics.median(times)
 
 
 def run(args: argparse.Namespace) -> int:
