@@ -99,10 +99,9 @@ class GridGraph:
         self.edge_cost: list[list[float]] = self._edge.tolist()
         dr, dc = np.meshgrid(np.arange(self.shape[0]), np.arange(self.shape[1]), indexing="ij")
         lo, hi = np.minimum(dr, dc), np.maximum(dr, dc)
-        #: ``octile[|Δrow|][|Δcol|]``: the heuristic by displacement (see :meth:`h`).
-        self.octile: list[list[float]] = (
-            ORTHOGONAL * hi + (DIAGONAL - ORTHOGONAL) * lo
-        ).astype(float).tolist()
+        self._octile = (ORTHOGONAL * hi + (DIAGONAL - ORTHOGONAL) * lo).astype(float)
+        #: ``octile[|Δrow|][|Δcol|]``: the heuristic by displacement (see :meth:`octile_from`).
+        self.octile: list[list[float]] = self._octile.tolist()
 
     # -- costs -------------------------------------------------------------------------
 
@@ -199,8 +198,7 @@ class GridGraph:
         """
         dr = np.abs(self._rows_np - self.rows[cell])
         dc = np.abs(self._cols_np - self.cols[cell])
-        lo, hi = np.minimum(dr, dc), np.maximum(dr, dc)
-        return (ORTHOGONAL * hi + (DIAGONAL - ORTHOGONAL) * lo).astype(float).tolist()
+        return self._octile[dr, dc].tolist()
 
     def metres(self, cost: float) -> float:
         """A cost in units as metres of unit-cost travel (``cost · resolution / 1000``)."""
