@@ -135,6 +135,8 @@ class SensorSpec:
 
 @dataclass(frozen=True)
 class WallSpec:
+    """Height and thickness of every wall of a layout."""
+
     height: float = 2.5  # [m]
     thickness: float = 0.1  # [m]
 
@@ -222,8 +224,8 @@ def wall_segments(layout: Layout) -> list[WallSegment]:
     segments = []
     for key in sorted(lines):
         axis, c = key
+        door_ends = {round(g, 6) for gap in gaps.get(key, []) for g in gap}
         for lo, hi in _subtract(_merge(lines[key]), sorted(gaps.get(key, []))):
-            door_ends = {round(g, 6) for gap in gaps.get(key, []) for g in gap}
             a = lo if round(lo, 6) in door_ends else lo - t / 2
             b = hi if round(hi, 6) in door_ends else hi + t / 2
             start, end = ((a, c), (b, c)) if axis == "x" else ((c, a), (c, b))

@@ -23,6 +23,8 @@ from carebook.home.layout import OUTSIDE, Layout
 
 @dataclass(frozen=True)
 class RouteOptions:
+    """Clearances and sampling of the person's walking routes."""
+
     person_radius: float = 0.25  # [m] clearance kept from furniture
     door_clearance: float = 0.45  # [m] waypoint distance either side of a door
     sample_step: float = 0.05  # [m] spacing of collision samples along a segment

@@ -33,6 +33,8 @@ FINGERTIPS = ("finger_a_tip", "finger_b_tip", "finger_c_tip")
 
 @dataclass(frozen=True)
 class RobotOptions:
+    """The robot's model file, base speed limits and sensor parameters (seed 001 §2.2)."""
+
     urdf: str = "care_robot.urdf"  # file under assets/robots
     max_speed: float = 0.6  # [m/s] base linear speed limit
     max_yaw_rate: float = 1.2  # [rad/s] base angular speed limit

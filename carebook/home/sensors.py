@@ -28,8 +28,9 @@ from carebook.home.layout import Layout, SensorSpec
 
 @dataclass(frozen=True)
 class SensorOptions:
+    """How the simulated smart-home sensors respond (seed 000, "Smart Home and IoT Devices")."""
+
     motion_timeout: float = 20.0  # [s] without motion before a motion sensor reports inactive
-    motion_min_speed: float = 0.05  # [m/s] body speed a PIR sensor notices
     motion_detects_robot: bool = False  # whether the robot's motion triggers motion sensors
 
 

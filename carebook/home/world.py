@@ -39,6 +39,9 @@ DOOR_LEAF_THICKNESS = 0.04  # [m]
 
 @dataclass(frozen=True)
 class HomeOptions:
+    """Step, physics and routine horizon of a :class:`Home`, and its sensors' and robot's
+    options."""
+
     dt: float = 0.05  # [s] simulated time per step
     physics: bool = True  # run a pybullet step each step (gravity, contacts, motors)
     gravity: float = -9.81  # [m/s^2]
