@@ -1,15 +1,17 @@
 """carebook.planner — grounding, contingent planning and plan validation.
 
 ``plan(domain, problem)`` returns a :class:`PlanGraph`; ``validate(graph, domain,
-problem)`` simulates it in every initial world.
+problem)`` simulates it in every initial world; ``execute(graph, task, world)`` runs it
+in one (``world_where(task, {"is_on mediciness": False})`` picks that world).
 """
 
 from carebook.planner.graph import GOAL, PlanGraph, PlanNode
 from carebook.planner.grounding import GroundAction, GroundTask, ground
 from carebook.planner.search import PlannerOptions, plan, plan_task
-from carebook.planner.validate import Validation, validate
+from carebook.planner.validate import Execution, Step, Validation, execute, validate, world_where
 
 __all__ = [
-    "GOAL", "GroundAction", "GroundTask", "PlanGraph", "PlanNode", "PlannerOptions",
-    "Validation", "ground", "plan", "plan_task", "validate",
+    "GOAL", "Execution", "GroundAction", "GroundTask", "PlanGraph", "PlanNode",
+    "PlannerOptions", "Step", "Validation", "execute", "ground", "plan", "plan_task",
+    "validate", "world_where",
 ]

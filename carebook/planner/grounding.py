@@ -83,6 +83,7 @@ class GroundTask:
     unknown: list[int] = field(default_factory=list)
     constraints: list[tuple[str, list[Condition]]] = field(default_factory=list)
     _worlds: list[int] | None = field(default=None, repr=False, compare=False)
+    _by_name: dict[str, GroundAction] | None = field(default=None, repr=False, compare=False)
 
     @property
     def initial_worlds(self) -> list[int]:
@@ -95,6 +96,12 @@ class GroundTask:
 
     def atom_name(self, index: int) -> str:
         return self.atoms[index]
+
+    def action_named(self, name: str) -> GroundAction | None:
+        """The grounded action called ``name`` (``"notify medicine_robot_msg"``), if any."""
+        if self._by_name is None:
+            self._by_name = {action.name: action for action in self.actions}
+        return self._by_name.get(name)
 
     def describe_world(self, world: int) -> list[str]:
         """The true fluents of a world, by name."""

@@ -16,6 +16,7 @@ with a step that reads an untracked fluent is reported, not guessed.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from carebook.pddl import Domain, Problem
@@ -77,10 +78,9 @@ def validate(graph: PlanGraph, domain: Domain, problem: Problem,
         space = BeliefSpace(task)
         if method == "beliefs" or space.worlds(space.initial) > EXPLICIT_WORLDS:
             return _validate_beliefs(graph, space, max_problems)
-    by_name = {action.name: action for action in task.actions}
     problems: list[str] = []
     for number, world in enumerate(task.initial_worlds):
-        trouble = _run(graph, task, by_name, world)
+        trouble = execute(graph, task, world).problem
         if trouble:
             facts = ", ".join(task.describe_world(world)) or "nothing true"
             problems.append(f"initial world {number} ({facts}): {trouble}")
@@ -89,31 +89,93 @@ def validate(graph: PlanGraph, domain: Domain, problem: Problem,
     return Validation(not problems, len(task.initial_worlds), problems, "worlds")
 
 
-def _run(graph: PlanGraph, task: GroundTask, by_name: dict, world: int) -> str | None:
+@dataclass(frozen=True)
+class Step:
+    """One executed plan node: its action and, for a sensing node, the value observed."""
+
+    node: str
+    action: str
+    observed: bool | None = None
+
+
+@dataclass
+class Execution:
+    """A plan run in one world: the steps taken and, if it went wrong, what happened."""
+
+    steps: list[Step]
+    problem: str | None
+    world: int
+
+    @property
+    def reached_goal(self) -> bool:
+        return self.problem is None
+
+
+def execute(graph: PlanGraph, task: GroundTask, world: int) -> Execution:
+    """Run ``graph`` from its root in one initial ``world`` (a bit mask of ``task``).
+
+    Each node's action must be applicable in the current world; a sensing node follows
+    the branch of the value its fact has in that world.  The run ends at ``goal`` (with
+    ``problem=None`` if the goal then holds) or at the first thing that goes wrong.
+    """
+    steps: list[Step] = []
     node_id = graph.root
+
+    def stop(problem: str | None) -> Execution:
+        return Execution(steps, problem, world)
+
     for _ in range(len(graph.nodes) + 1):
         if node_id == GOAL:
-            return None if holds(task.goal, world) else "reaches 'goal' but the goal is false"
+            return stop(None if holds(task.goal, world) else
+                        "reaches 'goal' but the goal is false")
         node = graph.nodes.get(str(node_id))
         if node is None:
-            return f"successor {node_id!r} is not a node of the plan"
-        action = by_name.get(node.action)
+            return stop(f"successor {node_id!r} is not a node of the plan")
+        action = task.action_named(node.action)
         if action is None:
-            return f"{node.id}: '{node.action}' is not an action of the task"
+            return stop(f"{node.id}: '{node.action}' is not an action of the task")
         if not holds(action.precondition, world):
-            return f"{node.id}: '{node.action}' is not applicable"
+            return stop(f"{node.id}: '{node.action}' is not applicable")
         if node.is_sensing:
             if action.observe is None or task.atom_name(action.observe) != node.observe:
-                return f"{node.id}: '{node.action}' does not observe ({node.observe})"
+                return stop(f"{node.id}: '{node.action}' does not observe ({node.observe})")
             observed = bool(world >> action.observe & 1)
+            steps.append(Step(node.id, node.action, observed))
             world = apply_effects(action, world)
             node_id = node.true if observed else node.false
         else:
             if action.is_sensing:
-                return f"{node.id}: sensing action '{node.action}' has a single successor"
+                return stop(f"{node.id}: sensing action '{node.action}' has a single successor")
+            steps.append(Step(node.id, node.action))
             world = apply_effects(action, world)
             node_id = node.next
-    return "the plan loops without reaching the goal"
+    return stop("the plan loops without reaching the goal")
+
+
+def world_where(task: GroundTask, facts: Mapping[str, bool]) -> int:
+    """The first initial world in which each named fact has the given truth value.
+
+    Parameters
+    ----------
+    task
+        The grounded task.
+    facts
+        Grounded fact -> value, e.g. ``{"person_is_approached": True,
+        "is_on mediciness": False}``.
+
+    Raises
+    ------
+    ValueError
+        If a fact is not a fluent of the task, or no initial world matches.
+    """
+    for fact in facts:
+        if fact not in task.atom_index:
+            raise ValueError(f"{fact!r} is not a fact of this task; facts that can vary: "
+                             f"{', '.join(sorted(task.atom_index))}")
+    for world in task.initial_worlds:
+        if all(bool(world >> task.atom_index[f] & 1) == v for f, v in facts.items()):
+            return world
+    raise ValueError(f"no initial world has {dict(facts)}")
 
 
 def _find_loop(graph: PlanGraph) -> str | None:

@@ -3,13 +3,15 @@
 Sensing nodes are drawn as rounded amber boxes with two labelled out-edges (yes / no),
 other actions as blue boxes, the goal as green terminals; ``highlight`` paints chosen
 nodes green, as the seed paints the steps a caregiver's customisation added, and
-``current`` outlines the node being executed (the live view).
+``current`` outlines the node being executed, with ``trail`` (the nodes executed before
+it) and the edges between them drawn in red (the live view, :mod:`carebook.ui.plan_walk`).
 """
 
 from __future__ import annotations
 
 import textwrap
-from collections.abc import Callable, Collection
+from collections.abc import Callable, Collection, Sequence
+from itertools import pairwise
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -23,6 +25,7 @@ SENSING_COLOUR = "#ffe8a8"
 ACTION_COLOUR = "#d6e6fb"
 ADDED_COLOUR = "#9be39b"
 GOAL_COLOUR = "#3a9d3a"
+WALK_COLOUR = "#d62728"
 
 
 def layout(graph: PlanGraph) -> tuple[dict[str, tuple[float, float]], list[tuple]]:
@@ -71,9 +74,11 @@ def extent(positions: dict[str, tuple[float, float]]) -> tuple[float, float]:
 
 
 def draw_plan(graph: PlanGraph, *, highlight: Collection[str] = (), current: str | None = None,
-              title: str | None = None, ax=None) -> Figure:
+              trail: Sequence[str] = (), title: str | None = None, ax=None) -> Figure:
     """Draw ``graph``; returns the matplotlib figure (nothing is shown or saved)."""
     positions, edges = layout(graph)
+    walked = list(trail) + ([current] if current else [])
+    walked_edges = set(pairwise(walked))
     width, height = extent(positions)
     if ax is None:
         fig, ax = plt.subplots(figsize=(max(6.0, 2.6 * width), max(3.0, 1.25 * height)))
@@ -81,8 +86,10 @@ def draw_plan(graph: PlanGraph, *, highlight: Collection[str] = (), current: str
         fig = ax.figure
     for source, target, label in edges:
         (x0, y0), (x1, y1) = positions[source], positions[target]
+        on_walk = (source, target) in walked_edges
         ax.annotate("", xy=(x1, y1 + 0.22), xytext=(x0, y0 - 0.22),
-                    arrowprops={"arrowstyle": "->", "color": "#555555", "lw": 1.0})
+                    arrowprops={"arrowstyle": "->", "color": WALK_COLOUR if on_walk
+                                else "#555555", "lw": 2.2 if on_walk else 1.0})
         if label:
             ax.text((x0 + x1) / 2, (y0 + y1) / 2, label, fontsize=8, ha="center",
                     va="center", color="#333333",
@@ -98,10 +105,10 @@ def draw_plan(graph: PlanGraph, *, highlight: Collection[str] = (), current: str
         text = "\n".join(textwrap.wrap(node.action.replace("_", " "), 22))
         if node.is_sensing:
             text += f"\n? {node.observe}"
+        outline = 3.0 if node_id == current else (1.6 if node_id in walked else 0.8)
         ax.text(x, y, text, ha="center", va="center", fontsize=7.5,
-                bbox={"boxstyle": "round,pad=0.35", "fc": colour,
-                      "ec": "#d62728" if node_id == current else "#666666",
-                      "lw": 2.5 if node_id == current else 0.8})
+                bbox={"boxstyle": "round,pad=0.35", "fc": colour, "lw": outline,
+                      "ec": WALK_COLOUR if node_id in walked else "#666666"})
     ax.set_xlim(-0.7, width - 0.3)
     ax.set_ylim(-height + 0.4, 0.6)
     ax.axis("off")
