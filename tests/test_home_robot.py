@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 import carebook
-from carebook.home import ARM_CHAIN, FINGERTIPS, Home
+from carebook.home import ARM_CHAIN, FINGERTIPS, Home, robot_geometry
+from carebook.home.bullet import pb
 
 URDF = carebook.asset_path("robots", "care_robot.urdf")
 
@@ -31,6 +32,16 @@ def test_urdf_has_the_ramcip_parts(home: Home) -> None:
     lo, hi = robot.limits["elevation_joint"]
     assert (lo, hi) == (0.0, 0.5)
     assert "<mesh" not in URDF.read_text()
+
+
+def test_footprint_radius_is_read_from_the_urdf_base(home: Home) -> None:
+    """One source of truth for the robot's size: the base's collision shape in the URDF,
+    read alike with and without a pybullet client, and what base-to-base contact reaches."""
+    radius = robot_geometry().footprint_radius
+    assert radius == pytest.approx(0.27)  # care_robot.urdf: base_link cylinder radius
+    assert home.robot.footprint_radius == radius
+    lo, hi = (np.array(v) for v in pb.getAABB(home.robot.body, -1, physicsClientId=home.client))
+    assert (hi[:2] - lo[:2]) / 2 == pytest.approx([radius, radius], abs=0.02)
 
 
 def test_urdf_in_pinocchio_has_an_8_dof_chain_to_the_hand() -> None:

@@ -8,6 +8,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from carebook.home import robot_geometry
 from carebook.skills.navigation import dwa
 from carebook.skills.navigation.parking import (
     ParkingOptions,
@@ -18,6 +19,7 @@ from carebook.skills.navigation.parking import (
     select_parking,
 )
 
+FOOTPRINT = robot_geometry().footprint_radius  # [m] the URDF base, as the home's robot has it
 POLYGON = dwa.robot_polygon(dwa.rectangle(0.6, 0.5), np.array([[0.55, 0.1], [0.6, 0.0]]))
 
 
@@ -124,7 +126,8 @@ def test_person_parking_is_outside_personal_space_in_front_and_facing():
     options = ParkingOptions()
     person = ParkingTarget(2.0, 2.0, math.radians(90), ParkingTask.PERSON, options.facing_sector)
     outline = np.array([[2.0, 2.0]]) + 0.2 * np.c_[np.cos(np.arange(8)), np.sin(np.arange(8))]
-    result = select_parking(person, np.array([0.0, 0.0]), outline, options)
+    result = select_parking(person, np.array([0.0, 0.0]), outline, options,
+                            footprint_radius=FOOTPRINT)
     chosen = result.chosen
     assert chosen is not None
     assert chosen.radius > options.personal_space
@@ -138,18 +141,20 @@ def test_parking_drops_candidates_whose_footprint_hits_an_obstacle():
     options = ParkingOptions()
     target = ParkingTarget(0.0, 0.0, 0.0, ParkingTask.GRASP, radius=0.1)
     wall = np.c_[np.full(300, 0.4), np.linspace(-3, 3, 300)]  # a wall right of the object
-    result = select_parking(target, np.array([3.0, 0.0]), wall, options)
+    result = select_parking(target, np.array([3.0, 0.0]), wall, options,
+                            footprint_radius=FOOTPRINT)
     assert result.feasible.any()
     assert not result.feasible.all()
     for pose in result.ranked:
-        assert np.min(np.hypot(*(wall - pose.xy).T)) > options.footprint_radius
+        assert np.min(np.hypot(*(wall - pose.xy).T)) > FOOTPRINT + options.clearance
         assert pose.radius <= options.arm_reach + 1e-9
     assert result.chosen.x < 0.4  # not behind the wall, though that is nearer the robot
 
 
 def test_parking_chooses_the_feasible_candidate_closest_to_the_robot():
     target = ParkingTarget(0.0, 0.0, 0.0, ParkingTask.SURFACE)
-    result = select_parking(target, np.array([0.0, -4.0]), np.zeros((0, 2)))
+    result = select_parking(target, np.array([0.0, -4.0]), np.zeros((0, 2)),
+                            footprint_radius=FOOTPRINT)
     distances = [p.robot_distance for p in result.ranked]
     assert distances == sorted(distances)
     assert result.chosen.radius <= ParkingOptions().detection_range + 1e-9
@@ -159,7 +164,7 @@ def test_parking_chooses_the_feasible_candidate_closest_to_the_robot():
 def test_no_parking_when_everything_is_blocked():
     target = ParkingTarget(0.0, 0.0, 0.0, ParkingTask.PERSON)
     grid = np.stack(np.meshgrid(np.linspace(-3, 3, 61), np.linspace(-3, 3, 61)), -1).reshape(-1, 2)
-    assert select_parking(target, np.zeros(2), grid).chosen is None
+    assert select_parking(target, np.zeros(2), grid, footprint_radius=FOOTPRINT).chosen is None
 
 
 def test_shelf_sector_keeps_candidates_in_front():

@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from carebook.home import load_layout, occupancy_grid
+from carebook.home import load_layout, occupancy_grid, robot_geometry
 from carebook.skills.navigation.astar import astar
 from carebook.skills.navigation.costmap import Costmap, CostmapOptions, disc_points
 from carebook.skills.navigation.dstar_lite import DStarLite
@@ -105,7 +105,8 @@ def test_repair_in_the_default_home_matches_astar_after_sensing_a_blob():
     layout = load_layout("default")
     options = CostmapOptions()
     grid = occupancy_grid(layout, options.resolution)
-    costmap = Costmap(grid.grid, grid.origin, options)
+    costmap = Costmap(grid.grid, grid.origin, options,
+                      robot_radius=robot_geometry().footprint_radius)
     graph = GridGraph(costmap.cost, costmap.resolution)
     start = costmap.cell_id(np.array(layout.charging_station[:2]))  # in the living room
     goal = costmap.cell_id(np.array([1.5, 1.2]))  # in the hall

@@ -40,7 +40,9 @@ Robot (:class:`Robot`, ``home.robot``)
     ``ARM_CHAIN`` (8 joints), ``link_pose(link)``, ``laser_scan(time) -> LaserScan``,
     ``camera_image(time) -> CameraImage`` (rgb, depth [m], segmentation),
     ``fingertip_forces()``, ``wrist_wrench()``, ``in_collision(margin, ignore)``,
-    ``say(text, time)``, ``show(media, time)``, ``outputs``.
+    ``say(text, time)``, ``show(media, time)``, ``outputs``; ``footprint_radius`` [m] and
+    ``geometry`` (:class:`RobotGeometry`), read from the URDF's base collision shape —
+    also without a client: ``robot_geometry(urdf="care_robot.urdf")``.
 Person (:class:`Person`, ``home.person``)
     ``position``, ``yaw``, ``room``, ``activity``, ``holding``, ``moving``,
     ``remind(topic="medication" | "stay_inside", modality="speech" | "video") -> bool``,
@@ -87,6 +89,7 @@ from carebook.home.layout import Layout, LayoutError, available_layouts, load_la
 from carebook.home.paths import NoRouteError, RouteGraph
 from carebook.home.person import Person, PersonEvent
 from carebook.home.robot import ARM_CHAIN, FINGERTIPS, CameraImage, LaserScan, Robot, RobotOptions
+from carebook.home.robot_geometry import RobotGeometry, robot_geometry
 from carebook.home.semantic_map import Location, ParkingPose, SemanticMap
 from carebook.home.sensors import Delay, Dropout, Hub, SensorEvent, SensorOptions, Stuck
 from carebook.home.world import Home, HomeOptions
@@ -95,7 +98,8 @@ __all__ = [
     "ARM_CHAIN", "FINGERTIPS", "PROFILES", "SCENARIOS", "BehaviourProfile", "CameraImage",
     "Clock", "Delay", "Dropout", "Home", "HomeError", "HomeOptions", "Hub", "Intention",
     "LaserScan", "Layout", "LayoutError", "Location", "NoRouteError", "OccupancyGrid",
-    "ParkingPose", "Person", "PersonEvent", "Robot", "RobotOptions", "RouteGraph", "Schedule",
+    "ParkingPose", "Person", "PersonEvent", "Robot", "RobotGeometry", "RobotOptions", "RouteGraph",
+    "Schedule",
     "SemanticMap", "SensorEvent", "SensorOptions", "Stuck", "available_layouts", "format_time",
-    "load_layout", "make_routine", "occupancy_grid", "parse_time", "scenario",
+    "load_layout", "make_routine", "occupancy_grid", "parse_time", "robot_geometry", "scenario",
 ]

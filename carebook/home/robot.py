@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from carebook.home.bullet import pb
+from carebook.home.robot_geometry import RobotGeometry, robot_geometry
 from carebook.resources import asset_path
 
 #: The 8-DoF chain from base to hand (seed 001 §2.2): elevation + turntable + 6-DoF arm.
@@ -119,6 +120,16 @@ class Robot:
         self.outputs: list[tuple[float, str, str]] = []  # (time, channel, content)
 
     # -- base ---------------------------------------------------------------------------
+    @property
+    def geometry(self) -> RobotGeometry:
+        """The robot's size as its URDF gives it (:func:`~carebook.home.robot_geometry`)."""
+        return robot_geometry(self.options.urdf)
+
+    @property
+    def footprint_radius(self) -> float:
+        """Radius [m] of the base's collision footprint (the URDF's ``base_link``)."""
+        return self.geometry.footprint_radius
+
     def base_pose(self) -> tuple[float, float, float]:
         """``(x [m], y [m], yaw [rad])`` of the base in the map frame."""
         return (float(self._pose[0]), float(self._pose[1]), float(self._pose[2]))

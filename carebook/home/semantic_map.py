@@ -24,9 +24,11 @@ from pathlib import Path
 
 from carebook.home.grid import occupancy_grid
 from carebook.home.layout import Layout
+from carebook.home.robot_geometry import robot_geometry
 
 PARKING_STANDOFF = 0.4  # [m] from the object's edge to the robot's centre
-ROBOT_RADIUS = 0.3  # [m] the parking pose must leave this much free space
+#: [m] free space kept around the robot's footprint (its URDF base radius) at a parking pose
+PARKING_CLEARANCE = 0.03
 
 
 @dataclass(frozen=True)
@@ -98,15 +100,22 @@ class SemanticMap:
     small_objects: dict[str, SmallObject] = field(default_factory=dict)
 
     @classmethod
-    def from_layout(cls, layout: Layout) -> SemanticMap:
-        """The installation phase: large objects, parking poses and small objects."""
+    def from_layout(cls, layout: Layout, footprint_radius: float | None = None) -> SemanticMap:
+        """The installation phase: large objects, parking poses and small objects.
+
+        ``footprint_radius`` [m] is the robot's (default: :func:`robot_geometry`'s); a
+        parking pose leaves it plus :data:`PARKING_CLEARANCE` free.
+        """
         grid = occupancy_grid(layout, 0.05)
+        if footprint_radius is None:
+            footprint_radius = robot_geometry().footprint_radius
+        clear = footprint_radius + PARKING_CLEARANCE
         smap = cls(layout.name, {n: r.rect for n, r in layout.rooms.items()})
         for f in layout.furniture.values():
             top = tuple((x, y, f.height) for x, y in f.footprint())
             smap.large_objects[f.name] = LargeObject(
                 f.name, f.label, f.room, (*f.center, f.height / 2, f.yaw), f.size,
-                f.affordances, top, tuple(_parking_poses(f, layout, grid)))
+                f.affordances, top, tuple(_parking_poses(f, layout, grid, clear)))
         for o in layout.objects.values():
             f = layout.furniture[o.on]
             pose = (f.center[0] + o.offset[0], f.center[1] + o.offset[1],
@@ -270,8 +279,9 @@ def _tuple(text: str | None) -> tuple[float, ...]:
     return tuple(float(v) for v in (text or "").split())
 
 
-def _parking_poses(f: object, layout: Layout, grid: object) -> list[ParkingPose]:
-    """Poses in front of each side of the footprint, facing it, with free space around."""
+def _parking_poses(f: object, layout: Layout, grid: object, clear: float) -> list[ParkingPose]:
+    """Poses in front of each side of the footprint, facing it, with ``clear`` [m] of free
+    space around."""
     c, s = math.cos(f.yaw), math.sin(f.yaw)
     hx, hy = f.size[0] / 2, f.size[1] / 2
     candidates = []
@@ -288,7 +298,7 @@ def _parking_poses(f: object, layout: Layout, grid: object) -> list[ParkingPose]
     for p in candidates:
         if layout.room_at(p.x, p.y) != f.room:
             continue
-        ring = [(p.x + ROBOT_RADIUS * math.cos(a), p.y + ROBOT_RADIUS * math.sin(a))
+        ring = [(p.x + clear * math.cos(a), p.y + clear * math.sin(a))
                 for a in [k * math.pi / 8 for k in range(16)]]
         if not any(grid.occupied(x, y) for x, y in [(p.x, p.y), *ring]):
             out.append(p)

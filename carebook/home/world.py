@@ -115,7 +115,7 @@ class Home:
                       if spec.kind == "motion" else ContactSensor(spec))
             self.sensors[spec.id] = sensor
             self.hub.register(spec.id, spec.kind, sensor.value)
-        self.semantic_map = SemanticMap.from_layout(self.layout)
+        self.semantic_map = SemanticMap.from_layout(self.layout, self.robot.footprint_radius)
         self._poll()
 
     # -- building ------------------------------------------------------------------------

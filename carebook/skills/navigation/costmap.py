@@ -41,8 +41,9 @@ class CostmapOptions:
     """Parameters of the cost map."""
 
     resolution: float = 0.05  # [m] side of a cell
-    robot_radius: float = 0.30  # [m] radius of the circle around the robot's footprint
-    safety_margin: float = 0.02  # [m] added to the robot radius for lethal cells
+    #: [m] added to the robot's footprint radius (its URDF base, given to :class:`Costmap`)
+    #: for lethal cells: keeps a clear gap for localisation error and the wheels' drift
+    safety_margin: float = 0.05
     inflation_radius: float = 0.60  # [m] distance at which the soft cost falls to 0
     inflation_weight: float = 1.0  # [-] soft cost added right outside the lethal zone
     max_range: float = 4.0  # [m] laser rays longer than this clear but do not mark
@@ -61,7 +62,11 @@ class Costmap:
     origin
         ``(x0, y0)``, world coordinates of the corner of cell ``(0, 0)`` in metres.
     options
-        Resolution, robot radius and inflation parameters.
+        Resolution, safety margin and inflation parameters.
+    robot_radius
+        Radius [m] of the robot's footprint — the robot description's, e.g.
+        :attr:`carebook.home.Robot.footprint_radius` (seed 001 §4.1.1: the cost map is in
+        the robot's configuration space).
     """
 
     def __init__(
@@ -69,8 +74,11 @@ class Costmap:
         static: np.ndarray,
         origin: tuple[float, float] = (0.0, 0.0),
         options: CostmapOptions | None = None,
+        *,
+        robot_radius: float,
     ) -> None:
         self.options = options or CostmapOptions()
+        self.robot_radius = float(robot_radius)
         self.static = np.asarray(static, dtype=bool).copy()
         self.sensed = np.zeros_like(self.static)
         self.origin = (float(origin[0]), float(origin[1]))
@@ -139,7 +147,7 @@ class Costmap:
     @property
     def lethal_radius(self) -> float:
         """Distance [m] to an obstacle below which a cell is lethal (robot radius + margin)."""
-        return self.options.robot_radius + self.options.safety_margin
+        return self.robot_radius + self.options.safety_margin
 
     def _distance(self, occupied: np.ndarray) -> np.ndarray:
         """Distance [m] from each cell to the nearest occupied one (``inf`` if none is)."""

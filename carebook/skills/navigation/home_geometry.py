@@ -29,14 +29,14 @@ if TYPE_CHECKING:
 #: Links whose floor projection, grown by 5 cm, makes up the arm's part of the footprint.
 ARM_LINKS = ("turntable", "arm_link_2", "arm_link_3", "arm_link_4", "arm_link_6", "hand",
              "finger_a_tip", "finger_b_tip", "finger_c_tip")
-BASE_RADIUS = 0.27  # [m] the URDF base cylinder
 
 
 def home_costmap(home: Home, options: CostmapOptions | None = None) -> Costmap:
-    """The cost map of a :class:`carebook.home.Home` from its top-down occupancy grid."""
+    """The cost map of a :class:`carebook.home.Home` from its top-down occupancy grid,
+    inflated by its robot's footprint radius (read from the URDF) plus the safety margin."""
     options = options or CostmapOptions()
     grid = home.occupancy_grid(resolution=options.resolution)
-    return Costmap(grid.grid, grid.origin, options)
+    return Costmap(grid.grid, grid.origin, options, robot_radius=home.robot.footprint_radius)
 
 
 def door_crossings(doors: Iterable[Door], path: np.ndarray) -> list[tuple[int, Door]]:
@@ -58,8 +58,8 @@ def doors_crossed(layout: Layout, path: np.ndarray) -> list[str]:
 def robot_footprint(robot: Robot) -> np.ndarray:
     """The robot's convex floor polygon in its own frame: base and current arm pose."""
     k = np.arange(12)
-    base = BASE_RADIUS / math.cos(math.pi / 12) * np.c_[np.cos(k * math.pi / 6),
-                                                       np.sin(k * math.pi / 6)]
+    corner = robot.footprint_radius / math.cos(math.pi / 12)  # the 12-gon encloses the disc
+    base = corner * np.c_[np.cos(k * math.pi / 6), np.sin(k * math.pi / 6)]
     x, y, yaw = robot.base_pose()
     links = np.array([robot.link_pose(name)[0][:2] for name in ARM_LINKS])
     local = dwa.to_robot_frame(np.array([x, y, yaw]), links)

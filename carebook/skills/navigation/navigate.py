@@ -203,7 +203,8 @@ class Navigator:
         obstacles = np.vstack([self._static_points, person])
         robot_xy = np.array(self.home.robot.base_pose()[:2])
         result = select_parking(target, robot_xy, obstacles, self.options.parking,
-                                is_free=self.costmap.is_free)
+                                is_free=self.costmap.is_free,
+                                footprint_radius=self.home.robot.footprint_radius)
         tried = result.ranked[: self.options.candidates_tried]
         if not tried:
             return self._outcome("goal_unreachable", np.r_[target.x, target.y, target.theta],

@@ -14,8 +14,9 @@ circles around the target whose radius the task sets:
 
 Every candidate faces the target.  The robot's footprint must fit among the obstacles:
 a KD-tree (:class:`scipy.spatial.cKDTree`) over the obstacle points is searched with a
-neighbourhood radius equal to the footprint radius, and candidates with a point inside
-are dropped.  The target must also be in sight — no obstacle point on the segment from
+neighbourhood radius equal to the footprint radius (the robot description's, given by
+the caller) plus ``ParkingOptions.clearance``, and candidates with a point inside are
+dropped.  The target must also be in sight — no obstacle point on the segment from
 the candidate to the target, outside the target's own radius — since the robot parks to
 look at the person or the object (the seed's "active vision benefits"; without it a pose
 behind a thin wall would pass).  Among the rest the one at the smallest *Euclidean*
@@ -46,7 +47,7 @@ class ParkingTask(StrEnum):
 
 @dataclass(frozen=True)
 class ParkingOptions:
-    """Radii, sampling and footprint of parking-pose selection (§4.1.1)."""
+    """Radii, sampling and footprint clearance of parking-pose selection (§4.1.1)."""
 
     personal_space: float = 1.2  # [m] proxemics radius; the robot stays outside it
     person_ring: tuple[float, float] = (1.3, 1.7)  # [m] candidate radii around a person
@@ -55,7 +56,9 @@ class ParkingOptions:
     surface_min: float = 0.5  # [m] innermost ring around a surface centre
     arm_reach: float = 1.0  # [m] manipulator workspace, grasp and release tasks
     arm_min: float = 0.45  # [m] innermost ring around a small object
-    footprint_radius: float = 0.32  # [m] KD-tree neighbourhood radius (robot footprint)
+    #: [m] free space kept around the robot's footprint radius: the KD-tree neighbourhood
+    #: radius is footprint radius + clearance (room for the final approach and to turn)
+    clearance: float = 0.05
     sight_step: float = 0.04  # [m] spacing of the line-of-sight samples
     sight_clearance: float = 0.03  # [m] an obstacle point this close blocks the sight
     rings: int = 4  # [-] circles between the inner and outer radius
@@ -143,6 +146,8 @@ def select_parking(
     obstacles: np.ndarray,
     options: ParkingOptions | None = None,
     is_free: Callable[[np.ndarray], bool] | None = None,
+    *,
+    footprint_radius: float,
 ) -> ParkingResult:
     """Choose where to park for ``target`` (§4.1.1).
 
@@ -156,10 +161,12 @@ def select_parking(
         ``(n, 2)`` obstacle points of the metric map [m] (the target itself included,
         e.g. the person's or the table's outline).
     options
-        Radii, sampling and footprint radius.
+        Radii, sampling and the clearance kept around the footprint.
     is_free
         Optional extra test of a candidate position, e.g. "inside the cost map and not
         lethal" (:meth:`Costmap.is_free`).
+    footprint_radius
+        The robot's footprint radius [m], e.g. :attr:`carebook.home.Robot.footprint_radius`.
 
     Returns
     -------
@@ -172,8 +179,9 @@ def select_parking(
     feasible = np.ones(len(candidates), dtype=bool)
     if len(points):
         tree = cKDTree(points)
-        nearest, _ = tree.query(candidates[:, :2], k=1, distance_upper_bound=o.footprint_radius)
-        feasible &= np.isinf(nearest)  # no obstacle point within the footprint radius
+        keep_clear = footprint_radius + o.clearance
+        nearest, _ = tree.query(candidates[:, :2], k=1, distance_upper_bound=keep_clear)
+        feasible &= np.isinf(nearest)  # no obstacle point within footprint + clearance
         feasible &= _in_sight(candidates, target, tree, o)
     if is_free is not None:
         feasible &= np.array([is_free(c[:2]) for c in candidates], dtype=bool)
