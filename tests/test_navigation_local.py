@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from carebook.home import robot_geometry
@@ -45,6 +45,7 @@ def test_robot_polygon_includes_the_arm_and_is_counter_clockwise():
     v=st.floats(-0.5, 0.5),
     w=st.one_of(st.just(0.0), st.floats(-1.5, 1.5)),
 )
+@example(seed=0, v=2.2250738585e-313, w=2.2250738585e-313)  # subnormal ω: no overflow
 def test_time_to_collision_matches_a_brute_force_simulation(seed, v, w):
     rng = np.random.default_rng(seed)
     points = rng.uniform(-1.2, 1.2, (4, 2))

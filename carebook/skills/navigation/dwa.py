@@ -140,8 +140,9 @@ def time_to_collision(
         return ttc
     if points_in_polygon(points, polygon).any():
         return np.zeros(v.shape)
-    # an arc of radius > 10 km is a straight line to a tenth of a millimetre here
-    turning = np.abs(w) * 1e4 > np.abs(v)
+    # an arc of radius > 10 km is a straight line to a tenth of a millimetre here; a turn
+    # slower than 1e-9 rad/s is none (and dividing by a subnormal ω would overflow)
+    turning = (np.abs(w) * 1e4 > np.abs(v)) & (np.abs(w) > 1e-9)
     if turning.any():
         ttc[turning] = _arc_time_to_collision(polygon, points, v[turning], w[turning])
     straight = ~turning & (np.abs(v) > 1e-9)
