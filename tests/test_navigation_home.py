@@ -99,6 +99,10 @@ def test_footprint_follows_the_arm(home):
     polygon = robot_footprint(home.robot)
     assert np.max(np.hypot(*polygon.T)) >= 0.27
     assert len(polygon) >= 3
+    # the arm's ring is NavigationOptions.arm_ring; a wider ring never shrinks the polygon
+    assert np.array_equal(polygon, robot_footprint(home.robot, NavigationOptions().arm_ring))
+    wider = robot_footprint(home.robot, 0.2)
+    assert np.max(np.hypot(*wider.T)) >= np.max(np.hypot(*polygon.T))
 
 
 def test_apartment_two_step_grasp_parking_reaches_the_pill_box():

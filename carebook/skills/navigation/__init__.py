@@ -9,6 +9,7 @@
 * :mod:`~.parking` — parking-pose selection by task (§4.1.1);
 * :mod:`~.dwa` — the dynamic window approach, the local planner (§4.1.2, Algorithm 1);
 * :mod:`~.home_geometry` — what they read from the home: cost map, footprint, doorways;
+* :mod:`~.options` — :class:`~.options.NavigationOptions`, every number the skill drives by;
 * :mod:`~.navigate` — the navigate skill that drives the robot in :mod:`carebook.home`.
 
 The algorithms work on numpy arrays and import neither pybullet nor matplotlib; the

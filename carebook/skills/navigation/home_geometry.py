@@ -21,12 +21,13 @@ import numpy as np
 
 from carebook.skills.navigation import dwa
 from carebook.skills.navigation.costmap import Costmap, CostmapOptions
+from carebook.skills.navigation.options import NavigationOptions
 
 if TYPE_CHECKING:
     from carebook.home import Home, Robot
     from carebook.home.layout import Door, Layout
 
-#: Links whose floor projection, grown by 5 cm, makes up the arm's part of the footprint.
+#: Links whose floor projection, grown by ``arm_ring``, makes up the arm's part of the footprint.
 ARM_LINKS = ("turntable", "arm_link_2", "arm_link_3", "arm_link_4", "arm_link_6", "hand",
              "finger_a_tip", "finger_b_tip", "finger_c_tip")
 
@@ -55,14 +56,20 @@ def doors_crossed(layout: Layout, path: np.ndarray) -> list[str]:
     return [door.name for _, door in door_crossings(layout.doors.values(), path)]
 
 
-def robot_footprint(robot: Robot) -> np.ndarray:
-    """The robot's convex floor polygon in its own frame: base and current arm pose."""
+def robot_footprint(robot: Robot, arm_ring: float | None = None) -> np.ndarray:
+    """The robot's convex floor polygon in its own frame: base and current arm pose.
+
+    The base is a 12-gon around ``robot.footprint_radius`` (the URDF's); each arm link
+    is grown by ``arm_ring`` [m] (default ``NavigationOptions().arm_ring``).
+    """
+    if arm_ring is None:
+        arm_ring = NavigationOptions().arm_ring
     k = np.arange(12)
     corner = robot.footprint_radius / math.cos(math.pi / 12)  # the 12-gon encloses the disc
     base = corner * np.c_[np.cos(k * math.pi / 6), np.sin(k * math.pi / 6)]
     x, y, yaw = robot.base_pose()
     links = np.array([robot.link_pose(name)[0][:2] for name in ARM_LINKS])
     local = dwa.to_robot_frame(np.array([x, y, yaw]), links)
-    ring = 0.05 * np.c_[np.cos(k[::3] * math.pi / 6), np.sin(k[::3] * math.pi / 6)]
+    ring = arm_ring * np.c_[np.cos(k[::3] * math.pi / 6), np.sin(k[::3] * math.pi / 6)]
     arm = (local[:, None, :] + ring[None, :, :]).reshape(-1, 2)
     return dwa.robot_polygon(base, arm)

@@ -21,26 +21,27 @@ Localisation error is injectable (:class:`LocalisationError`): the robot then be
 it stands ``lateral`` metres beside and ``rotational`` radians off its true pose — drawn
 once per navigation from the seed's ±5 cm / ±2°.  The two-step strategies of §4.1.1
 (grasp, release) are :meth:`Navigator.approach_for_grasp` and
-:meth:`Navigator.approach_for_release`.
+:meth:`Navigator.approach_for_release`.  Every rate, tolerance and gain is a field of
+:class:`~.options.NavigationOptions` (in :mod:`~.options`, re-exported here).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy import ndimage
 
 from carebook.skills.navigation import dwa
-from carebook.skills.navigation.costmap import CostmapOptions, disc_points
+from carebook.skills.navigation.costmap import disc_points
 from carebook.skills.navigation.dstar_lite import DStarLite
 from carebook.skills.navigation.grid_graph import GridGraph
 from carebook.skills.navigation.home_geometry import home_costmap, robot_footprint
+from carebook.skills.navigation.options import LocalisationError, NavigationOptions
 from carebook.skills.navigation.parking import (
-    ParkingOptions,
     ParkingResult,
     ParkingTarget,
     ParkingTask,
@@ -51,44 +52,7 @@ from carebook.skills.navigation.parking import (
 if TYPE_CHECKING:
     from carebook.home import Home
 
-
-@dataclass(frozen=True)
-class LocalisationError:
-    """Bounds of the pose error the robot does not know about (seed 001 §5: ±5 cm, 2°)."""
-
-    lateral: float = 0.05  # [m] sideways offset of the believed pose, drawn in ±lateral
-    rotational: float = math.radians(2.0)  # [rad] heading offset, drawn in ±rotational
-    seed: int = 0
-
-    def draw(self, index: int) -> tuple[float, float]:
-        """The ``(lateral, rotational)`` offset of navigation number ``index``."""
-        rng = np.random.default_rng([self.seed, index])
-        return (float(rng.uniform(-self.lateral, self.lateral)),
-                float(rng.uniform(-self.rotational, self.rotational)))
-
-
-@dataclass(frozen=True)
-class NavigationOptions:
-    """Rates, tolerances and the options of the cost map, DWA and parking."""
-
-    costmap: CostmapOptions = field(default_factory=CostmapOptions)
-    dwa: dwa.DwaOptions = field(default_factory=dwa.DwaOptions)
-    parking: ParkingOptions = field(default_factory=ParkingOptions)
-    control_period: float = 0.1  # [s] simulated time per DWA update
-    replan_period: float = 0.2  # [s] global replanning at 5 Hz (§4.1.2)
-    lookahead: float = 0.6  # [m] local goal distance along the global path
-    approach_distance: float = 0.12  # [m] DWA hands over to the final approach here
-    goal_tolerance: float = 0.01  # [m] believed distance at which the approach ends
-    heading_tolerance: float = math.radians(1.0)  # [rad] final turn in place
-    slow_down: float = 0.8  # [1/s] speed limit = slow_down · distance near the goal
-    parking_accuracy: float = 0.10  # [m] true position error allowed at the end
-    parking_yaw_accuracy: float = math.radians(4.0)  # [rad] true heading error allowed
-    grasp_accuracy: float = 0.04  # [m] the pill box needs cm accuracy (§5)
-    grasp_yaw_accuracy: float = math.radians(1.5)  # [rad]
-    blocked_patience: float = 8.0  # [s] how long to wait for a cut path to reopen
-    timeout: float = 120.0  # [s] simulated time per navigation
-    candidates_tried: int = 6  # [-] parking candidates checked for a path
-    localisation_error: LocalisationError | None = None
+__all__ = ["LocalisationError", "NavigationOptions", "NavigationOutcome", "Navigator"]
 
 
 @dataclass(frozen=True)
@@ -144,7 +108,8 @@ class Navigator:
         person = self.home.person
         x, y = (float(v) for v in person.position[:2])
         target = ParkingTarget(x, y, float(person.yaw), ParkingTask.PERSON,
-                               self.options.parking.facing_sector, radius=0.3)
+                               self.options.parking.facing_sector,
+                               radius=self.options.person_extent)
         return self.approach(target)
 
     def go_to_furniture(self, name: str, task: ParkingTask = ParkingTask.SURFACE
@@ -193,13 +158,15 @@ class Navigator:
         """Distance from an object to the far edge of the surface it stands on: the
         surface below the object does not hide it from the camera above."""
         corners = np.array(self.home.layout.furniture[surface].footprint())
-        return float(np.max(np.hypot(corners[:, 0] - x, corners[:, 1] - y))) + 0.05
+        reach = np.max(np.hypot(corners[:, 0] - x, corners[:, 1] - y))
+        return float(reach) + self.options.surface_margin
 
     def approach(self, target: ParkingTarget,
                  accuracy: tuple[float, float] | None = None) -> NavigationOutcome:
         """Select the parking pose for ``target`` and drive there; when the way to a
         candidate is unreachable or stays cut, try the next closest one."""
-        person = disc_points(self.home.person.position, 0.25)  # pose P_h is known (§3.3)
+        person = disc_points(self.home.person.position,  # pose P_h is known (§3.3)
+                             self.options.person_outline)
         obstacles = np.vstack([self._static_points, person])
         robot_xy = np.array(self.home.robot.base_pose()[:2])
         result = select_parking(target, robot_xy, obstacles, self.options.parking,
@@ -239,7 +206,7 @@ class Navigator:
         waypoints = self.costmap.cell_centre(path.cells)
         trajectory = [np.array(home.robot.base_pose())]
         velocity, next_replan = (0.0, 0.0), t0 + o.replan_period
-        polygon = robot_footprint(home.robot)
+        polygon = robot_footprint(home.robot, o.arm_ring)
         while True:
             now = home.clock.now
             if now - t0 > o.timeout:
@@ -267,7 +234,7 @@ class Navigator:
             if cut_since is not None:
                 command = None
             else:
-                limit = max(0.05, min(o.dwa.max_speed, o.slow_down * remaining))
+                limit = max(o.min_speed_limit, min(o.dwa.max_speed, o.slow_down * remaining))
                 step = dwa.evaluate(believed, velocity, self._local_goal(waypoints, believed),
                                     hits, polygon, replace(o.dwa, max_speed=limit))
                 command = step.command
@@ -308,8 +275,9 @@ class Navigator:
         rows, cols = self.costmap.shape
         row, col = int(np.clip(row, 0, rows - 1)), int(np.clip(col, 0, cols - 1))
         if not np.isfinite(self.costmap.cost[row, col]):  # e.g. next to the person
-            r0, c0 = max(row - 12, 0), max(col - 12, 0)
-            window = np.isfinite(self.costmap.cost[r0 : row + 13, c0 : col + 13])
+            w = self.options.start_search
+            r0, c0 = max(row - w, 0), max(col - w, 0)
+            window = np.isfinite(self.costmap.cost[r0 : row + w + 1, c0 : col + w + 1])
             if window.any():
                 free_r, free_c = np.nonzero(window)
                 k = int(np.argmin((free_r + r0 - row) ** 2 + (free_c + c0 - col) ** 2))
@@ -328,7 +296,7 @@ class Navigator:
         """Turn towards the last few centimetres and drive them straight (a differential
         drive cannot converge on a point with DWA arcs alone); returns the distance."""
         o, travelled = self.options, 0.0
-        for _ in range(8):
+        for _ in range(o.approach_tries):
             believed = self.believed_pose()
             gap = xy - believed[:2]
             remaining = float(np.hypot(*gap))
@@ -336,8 +304,8 @@ class Navigator:
                 break
             bearing = math.atan2(gap[1], gap[0])
             error = _wrap(bearing - believed[2])
-            if abs(error) > math.radians(5.0):
-                if remaining < 2 * o.goal_tolerance:
+            if abs(error) > o.approach_turn:
+                if remaining < o.spin_skip * o.goal_tolerance:
                     break  # not worth a spin for a few millimetres
                 self._turn_to(bearing)
                 continue
@@ -356,13 +324,14 @@ class Navigator:
 
     def _turn_to(self, yaw: float) -> None:
         o = self.options
-        for _ in range(int(2 * math.pi / (o.dwa.max_yaw_rate * o.control_period)) + 20):
+        full_turn = int(2 * math.pi / (o.dwa.max_yaw_rate * o.control_period))
+        for _ in range(full_turn + o.turn_extra_periods):
             error = _wrap(yaw - self.believed_pose()[2])
             if abs(error) < o.heading_tolerance:
                 break
-            rate = float(np.clip(2.0 * error, -o.dwa.max_yaw_rate, o.dwa.max_yaw_rate))
-            if abs(rate) < 0.1:
-                rate = math.copysign(0.1, error)
+            rate = float(np.clip(o.turn_gain * error, -o.dwa.max_yaw_rate, o.dwa.max_yaw_rate))
+            if abs(rate) < o.min_turn_rate:
+                rate = math.copysign(o.min_turn_rate, error)
             most = abs(error) / o.control_period  # do not overshoot in one period
             rate = float(np.clip(rate, -most, most))
             self.home.robot.drive(0.0, rate)
