@@ -18,7 +18,17 @@ Figures (seed 001 §4.1; issue targets in brackets):
 * **DWA step** with 200 obstacle points in the local window (≤ 5 ms);
 * **success rate** of the navigate skill over seeded start/goal pairs in both layouts.
 
-Times are wall-clock medians (``time.perf_counter``); everything else is seeded.
+Times are wall-clock medians (``time.perf_counter``); everything else is seeded.  The
+cells each planner expanded are reported beside the times, because they explain them
+(``carebook bench navigation --seed 0``, default home):
+
+* after a blob D* Lite expands ~16 cells where A* expands ~4,000, so its time is mostly
+  the edge update and reading the path off the ``g`` values (12×);
+* after a doorway is blocked, every cell whose route to the goal ran through it and
+  whose key lies below the robot's is raised, and its dependants' ``rhs`` recomputed:
+  ~900 expansions against A*'s ~5,000, each dearer than an A* expansion, so 2.6× — below
+  the 10× target.  The expansion ratio (6×) bounds what any constant-factor speed-up of
+  the same algorithm could reach: a blocked door changes the topology, not a detail.
 """
 
 from __future__ import annotations
@@ -112,7 +122,7 @@ def _timed_pair(planner: DStarLite, graph: GridGraph, cells, costs, start: int, 
     same = (repaired is None and fresh is None) or (
         repaired is not None and fresh is not None and repaired.cost == fresh.cost
     )
-    return t_dstar, t_astar, same
+    return t_dstar, t_astar, same, planner.expanded, fresh.expanded if fresh else None
 
 
 def replanning(costmap: Costmap, route: tuple[int, int], doors: list, seed: int,
@@ -147,8 +157,19 @@ def replanning(costmap: Costmap, route: tuple[int, int], doors: list, seed: int,
         t_d = statistics.median(r[0] for r in records)
         t_a = statistics.median(r[1] for r in records)
         out[kind] = {"dstar_lite_ms": 1e3 * t_d, "astar_ms": 1e3 * t_a, "ratio": t_a / t_d,
-                     "costs_equal": all(r[2] for r in records), "insertions": len(records)}
+                     "costs_equal": all(r[2] for r in records), "insertions": len(records),
+                     **_expansions([r[3:] for r in records if r[4] is not None])}
     return out
+
+
+def _expansions(pairs: list[tuple[int, int]]) -> dict[str, float]:
+    """Median cells expanded by D* Lite's repair and by A*, and their median ratio —
+    the work behind the times, whatever the constant factors (reachable goals only)."""
+    if not pairs:
+        return {}
+    return {"dstar_lite_expanded": statistics.median(d for d, _ in pairs),
+            "astar_expanded": statistics.median(a for _, a in pairs),
+            "expanded_ratio": statistics.median(a / max(d, 1) for d, a in pairs)}
 
 
 def _door_on_path(costmap: Costmap, cells: list[int], metres: np.ndarray, doors: list[Door],
@@ -214,6 +235,9 @@ def _print(f: dict) -> None:
         print(f"  replan {kind:13s}: D* Lite {r['dstar_lite_ms']:6.2f} ms"
               f"  A* {r['astar_ms']:6.2f} ms  ratio {r['ratio']:5.1f}×"
               f"  costs equal: {r['costs_equal']}  ({r['insertions']} insertions)")
+        if "expanded_ratio" in r:
+            print(f"  {'':20s} cells expanded: D* Lite {r['dstar_lite_expanded']:6.0f}"
+                  f"  A* {r['astar_expanded']:6.0f}  ratio {r['expanded_ratio']:5.1f}×")
     print(f"  DWA step, 200 points: {f['dwa_step_ms']:.2f} ms (target ≤ 5 ms)")
     for name, s in f.get("success", {}).items():
         print(f"  success {name}: {s['succeeded']:.0%} of {s['pairs']} pairs {s['outcomes']}"

@@ -86,7 +86,9 @@ class DStarLite:
         ``update_vertex`` calls inlined.  A predecessor whose ``rhs`` does not change is
         left alone: its ``UpdateVertex`` would only refresh a key that is still a lower
         bound, and a key found out of date at the top of U is refreshed anyway
-        (``k_old < k_new``).
+        (``k_old < k_new``).  For the same reason a vertex whose key *rises* while it is
+        queued (a predecessor of a raised vertex) keeps its entry instead of getting a
+        second one: a raise wave would otherwise leave several stale entries per vertex.
         """
         U, queued, g, rhs = self.U, self.queued, self.g, self.rhs  # noqa: N806 (paper's U)
         neighbours, edge_cost = self.graph.neighbours, self.graph.edge_cost
@@ -152,13 +154,26 @@ class DStarLite:
                     g_s = g[s]
                     if g_s != rhs_s:  # UpdateVertex(s), inlined
                         m = g_s if g_s < rhs_s else rhs_s
-                        entry = (m + octile[abs(rows[s] - row0)][abs(cols[s] - col0)] + km, m, s)
+                        k1 = m + octile[abs(rows[s] - row0)][abs(cols[s] - col0)] + km
+                        q = queued[s]
+                        if q is not None and (q[0] < k1 or (q[0] == k1 and q[1] <= m)):
+                            continue  # its queued key is still a lower bound: kept (see above)
+                        entry = (k1, m, s)
                         queued[s] = entry
                         heappush(U, entry)
                     else:
                         queued[s] = None
-                # s = u: rhs(u) does not depend on g(u) (no self-loops); only re-queue u
-                self.update_vertex(u)
+                # s = u: rhs(u) does not depend on g(u) (no self-loops); u is still U's
+                # top, so its entry is replaced in place (or dropped: g = rhs = ∞)
+                rhs_u = rhs[u]
+                if rhs_u == INF:
+                    queued[u] = None
+                    heappop(U)
+                else:
+                    h_u = octile[abs(rows[u] - row0)][abs(cols[u] - col0)]
+                    entry = (rhs_u + h_u + km, rhs_u, u)
+                    queued[u] = entry
+                    heapreplace(U, entry)
         self.expanded += expanded
 
     def _insert(self, s: int, key: Key) -> None:
