@@ -82,6 +82,15 @@ def test_boxed_in_robot_reports_blocked(home):
     assert outcome.travelled < 0.3
 
 
+def test_a_goal_something_now_stands_on_ends_blocked_without_touching_it(home):
+    navigator = Navigator(home, NavigationOptions(blocked_patience=2.0))
+    home.add_obstacle("parcel", (4.5, 5.0), (0.2, 0.2))  # not in the navigator's static map
+    outcome = navigator.navigate_to((4.5, 5.0, 0.0))
+    assert (outcome.reason, outcome.detail) == ("blocked", "goal occupied")
+    gap = np.min(np.abs(outcome.trajectory[:, :2] - (4.5, 5.0)).max(axis=1))
+    assert gap > 0.2 + home.robot.footprint_radius
+
+
 def test_injected_localisation_error_shows_as_a_parking_error(home):
     error = LocalisationError(lateral=0.05, rotational=math.radians(2), seed=7)
     options = NavigationOptions(localisation_error=error, parking_accuracy=0.02)

@@ -220,7 +220,10 @@ def success_rate(layout: str, seed: int, pairs: int) -> dict[str, object]:
             start, goal = (navigator.costmap.cell_centre(int(c)) for c in rng.choice(cells, 2))
             home.robot.set_base_pose(float(start[0]), float(start[1]), rng.uniform(-np.pi, np.pi))
             outcome = navigator.navigate_to((goal[0], goal[1], rng.uniform(-np.pi, np.pi)))
-            reasons[outcome.reason] = reasons.get(outcome.reason, 0) + 1
+            why = outcome.reason  # blocked and unreachable say why (parking errors vary)
+            if outcome.detail and why in {"blocked", "goal_unreachable"}:
+                why = f"{why} ({outcome.detail})"
+            reasons[why] = reasons.get(why, 0) + 1
         wall = time.perf_counter() - t
     return {"pairs": pairs, "succeeded": reasons.get("succeeded", 0) / pairs,
             "outcomes": dict(sorted(reasons.items())), "wall_s": wall}

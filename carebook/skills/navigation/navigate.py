@@ -12,7 +12,8 @@ top-down occupancy grid inflated by the robot's footprint
    a little way along the path, and every ``replan_period`` (5 Hz, §4.1.2) folds the
    laser scan into the cost map and repairs the D* Lite plan from the robot's cell; an
    empty ``V_safe`` stops the robot and forces a replan, and a path that stays cut (a
-   person in the only doorway) for ``blocked_patience`` ends in ``blocked``;
+   person in the only doorway, or standing on the goal: detail ``goal occupied``) for
+   ``blocked_patience`` ends in ``blocked``;
 4. turns in place to the parking heading and checks, against the simulation's ground
    truth, that the robot really stands where it meant to (``localisation_error``: the
    seed's four failures from a wrong parking orientation).
@@ -224,8 +225,9 @@ class Navigator:
                 if path is None:
                     cut_since = now if cut_since is None else cut_since
                     if now - cut_since > o.blocked_patience:
+                        cut = "path cut" if self.costmap.is_free(goal[:2]) else "goal occupied"
                         return self._end("blocked", goal, t0, travelled, replans, stops,
-                                         trajectory, waypoints, accuracy, "path cut")
+                                         trajectory, waypoints, accuracy, cut)
                 else:
                     cut_since, waypoints = None, self.costmap.cell_centre(path.cells)
             remaining = float(np.hypot(*(goal[:2] - believed[:2])))
