@@ -6,8 +6,10 @@ import math
 
 import numpy as np
 import pytest
+from scipy.spatial import Delaunay
 
 from carebook.home import Home
+from carebook.skills.navigation import dwa
 from carebook.skills.navigation.home_geometry import robot_footprint
 from carebook.skills.navigation.navigate import LocalisationError, NavigationOptions, Navigator
 from carebook.skills.navigation.parking import ParkingOptions
@@ -35,6 +37,13 @@ def test_drives_to_the_kitchen_table_and_parks_within_detection_range(home):
     facing = math.atan2(table[1] - y, table[0] - x)
     assert abs(math.atan2(math.sin(yaw - facing), math.cos(yaw - facing))) < math.radians(3)
     assert clearance(navigator, outcome.trajectory) > 0.27  # the base never touched a wall
+
+
+@pytest.mark.parametrize("hour", ["07:00", "19:00", "23:59"])
+def test_replans_at_5_hz_of_simulated_time_whatever_the_hour(hour):
+    with Home("default", seed=1, start=hour) as home:
+        outcome = Navigator(home).go_to_furniture("kitchen_table")
+    assert outcome.succeeded, outcome.detail
     # one pose per 0.1 s control period while driving; a global replan every 0.2 s
     assert outcome.replans >= (len(outcome.trajectory) - 2) / 2
 
@@ -105,13 +114,22 @@ def test_injected_localisation_error_shows_as_a_parking_error(home):
 
 
 def test_footprint_follows_the_arm(home):
-    polygon = robot_footprint(home.robot)
-    assert np.max(np.hypot(*polygon.T)) >= 0.27
-    assert len(polygon) >= 3
-    # the arm's ring is NavigationOptions.arm_ring; a wider ring never shrinks the polygon
-    assert np.array_equal(polygon, robot_footprint(home.robot, NavigationOptions().arm_ring))
-    wider = robot_footprint(home.robot, 0.2)
-    assert np.max(np.hypot(*wider.T)) >= np.max(np.hypot(*polygon.T))
+    robot = home.robot
+    folded = robot_footprint(robot)
+    corner = robot.footprint_radius / math.cos(math.pi / 12)  # the base's 12-gon
+    assert np.max(np.hypot(*folded.T)) == pytest.approx(corner)
+    robot.set_joint_positions({"arm_joint_2": 1.3})  # the arm reaches out ahead of the base
+    hand = dwa.to_robot_frame(np.array(robot.base_pose()),
+                              np.array([robot.link_pose("hand")[0][:2]]))[0]
+    assert hand[0] > 0.8
+    ring = NavigationOptions().arm_ring
+    reaching = robot_footprint(robot)
+    ahead = hand + np.array([ring * 0.99, 0.0])  # the edge of the hand's safety ring
+    inside = Delaunay(reaching).find_simplex(np.array([hand, ahead]))
+    assert (inside >= 0).all()  # the polygon covers the hand and its safety ring
+    assert Delaunay(folded).find_simplex([hand])[0] < 0
+    robot.set_joint_positions({"arm_joint_2": 0.0})
+    assert np.allclose(robot_footprint(robot), folded)
 
 
 def test_apartment_two_step_grasp_parking_reaches_the_pill_box():

@@ -174,6 +174,13 @@ def test_shelf_sector_keeps_candidates_in_front():
     assert np.all(poses[:, 1] > 0)
 
 
+def test_a_sector_too_narrow_for_two_candidates_keeps_the_one_straight_ahead():
+    target = ParkingTarget(1.0, 2.0, 0.3, ParkingTask.SURFACE, math.radians(1))
+    poses = candidate_poses(target, ParkingOptions())
+    bearing = np.arctan2(poses[:, 1] - 2.0, poses[:, 0] - 1.0)
+    assert np.allclose(bearing, 0.3)  # one bearing per ring, on the target's axis
+
+
 def test_release_spot_avoids_the_objects_on_the_table():
     table = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 0.6], [0.0, 0.6]])
     cup = np.array([[0.2, 0.3], [0.25, 0.3]])

@@ -136,10 +136,10 @@ def replanning(costmap: Costmap, route: tuple[int, int], doors: list, seed: int,
     metres = np.r_[0.0, np.cumsum(np.hypot(*np.diff(costmap.cell_centre(base.cells), axis=0).T))]
     out: dict[str, object] = {}
     kinds = {"blob": (0.5, 3.0), "blob_anywhere": (0.5, float(metres[-1]) - 0.5), "door": None}
-    for kind, span in kinds.items():
+    for k, (kind, span) in enumerate(kinds.items()):
         records = []
         for i in range(insertions):
-            rng = np.random.default_rng([seed, i, len(kind)])
+            rng = np.random.default_rng([seed, i, k])
             planner.move_to(start)
             if kind == "door":
                 points, robot = _door_on_path(costmap, base.cells, metres, doors, rng)
@@ -217,7 +217,8 @@ def success_rate(layout: str, seed: int, pairs: int) -> dict[str, object]:
         rng = np.random.default_rng(seed)
         t = time.perf_counter()
         for _ in range(pairs):
-            start, goal = (navigator.costmap.cell_centre(int(c)) for c in rng.choice(cells, 2))
+            pair = rng.choice(cells, 2, replace=False)
+            start, goal = (navigator.costmap.cell_centre(int(c)) for c in pair)
             home.robot.set_base_pose(float(start[0]), float(start[1]), rng.uniform(-np.pi, np.pi))
             outcome = navigator.navigate_to((goal[0], goal[1], rng.uniform(-np.pi, np.pi)))
             why = outcome.reason  # blocked and unreachable say why (parking errors vary)

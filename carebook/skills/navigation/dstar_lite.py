@@ -10,9 +10,10 @@ Names follow the paper's pseudocode: ``g`` and ``rhs`` (one-step look-ahead valu
 ``calculate_key``, ``update_vertex``, ``compute_shortest_path``; ``U`` is the priority
 queue.  The queue is a binary heap (``heapq``) with *lazy deletion*: ``queued[s]`` holds
 the one heap entry of ``s`` that is current, and stale entries are skipped when they
-surface — so U.Update and U.Remove are O(1) and U.Top amortised O(log n).  The heuristic
-is the octile distance (consistent on the 8-connected :class:`GridGraph`), looked up in a
-table by the displacement from ``s_start``.  ``Pred(s) = Succ(s)`` because the graph is undirected.
+surface — so U.Remove is O(1), U.Update one O(log n) push and U.Top amortised O(log n).
+The heuristic is the octile distance (consistent on the 8-connected :class:`GridGraph`),
+looked up in a table by the displacement from ``s_start``.  ``Pred(s) = Succ(s)``
+because the graph is undirected.
 """
 
 from __future__ import annotations

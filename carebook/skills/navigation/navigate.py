@@ -166,6 +166,7 @@ class Navigator:
                  accuracy: tuple[float, float] | None = None) -> NavigationOutcome:
         """Select the parking pose for ``target`` and drive there; when the way to a
         candidate is unreachable or stays cut, try the next closest one."""
+        self.forget_sightings()  # parking is judged on the map, not on old scans
         person = disc_points(self.home.person.position,  # pose P_h is known (§3.3)
                              self.options.person_outline)
         obstacles = np.vstack([self._static_points, person])
@@ -195,7 +196,7 @@ class Navigator:
         self._bias = (o.localisation_error.draw(self._count)
                       if o.localisation_error else (0.0, 0.0))
         self._count += 1
-        self.graph.set_costs(*self.costmap.clear_sensed())  # forget old sightings
+        self.forget_sightings()
         if not self.costmap.is_free(goal[:2]):
             return self._outcome("goal_unreachable", goal, detail="goal is in an obstacle")
         planner = DStarLite(self.graph, self._start_cell(), self.costmap.cell_id(goal[:2]))
@@ -216,7 +217,10 @@ class Navigator:
             believed = self.believed_pose()
             scan = home.robot.laser_scan(now)
             hits = scan.points(tuple(believed))
-            if now >= next_replan or (velocity == (0.0, 0.0) and stops):
+            # (half a control period of slack: the clock rounds its time, so ``now``
+            # may land an ulp short of ``next_replan`` and stretch a period to three)
+            due = now >= next_replan - o.control_period / 2
+            if due or (velocity == (0.0, 0.0) and stops):
                 next_replan = now + o.replan_period
                 replans += 1
                 self._sense(planner, believed, scan)
@@ -238,7 +242,8 @@ class Navigator:
             else:
                 limit = max(o.min_speed_limit, min(o.dwa.max_speed, o.slow_down * remaining))
                 step = dwa.evaluate(believed, velocity, self._local_goal(waypoints, believed),
-                                    hits, polygon, replace(o.dwa, max_speed=limit))
+                                    hits, polygon,
+                                    replace(o.dwa, max_speed=limit, period=o.control_period))
                 command = step.command
             if command is None:
                 stops += cut_since is None
@@ -256,6 +261,10 @@ class Navigator:
         trajectory.append(np.array(home.robot.base_pose()))
         return self._end("succeeded", goal, t0, travelled, replans, stops, trajectory,
                          waypoints, accuracy)
+
+    def forget_sightings(self) -> None:
+        """Drop what the laser marked in earlier navigations (cost map and graph)."""
+        self.graph.set_costs(*self.costmap.clear_sensed())
 
     def believed_pose(self) -> np.ndarray:
         """The robot's own pose estimate: the true pose shifted by the localisation error."""

@@ -59,8 +59,10 @@ class ParkingOptions:
     #: [m] free space kept around the robot's footprint radius: the KD-tree neighbourhood
     #: radius is footprint radius + clearance (room for the final approach and to turn)
     clearance: float = 0.05
-    sight_step: float = 0.04  # [m] spacing of the line-of-sight samples
-    sight_clearance: float = 0.03  # [m] an obstacle point this close blocks the sight
+    sight_step: float = 0.02  # [m] spacing of the line-of-sight samples
+    #: [m] an obstacle point this close to a sample blocks the sight: at least half a 5 cm
+    #: cell's diagonal, so a one-cell wall cannot slip between two samples
+    sight_clearance: float = 0.04
     rings: int = 4  # [-] circles between the inner and outer radius
     angles: int = 72  # [-] candidates per circle (every 5°)
 
@@ -130,8 +132,11 @@ def candidate_poses(target: ParkingTarget, options: ParkingOptions) -> np.ndarra
     inner, outer = ring_radii(target.task, options)
     radii = np.linspace(inner, outer, max(options.rings, 1))
     half = min(target.sector, math.pi)
-    count = max(round(options.angles * half / math.pi), 1)
-    offsets = np.linspace(-half, half, count, endpoint=half < math.pi)
+    count = round(options.angles * half / math.pi)
+    if count <= 1:
+        offsets = np.zeros(1)  # a sector too narrow for two: straight ahead of the target
+    else:
+        offsets = np.linspace(-half, half, count, endpoint=half < math.pi)
     bearing = target.theta + offsets  # direction from the target to the robot
     rr, bb = np.meshgrid(radii, bearing, indexing="ij")
     x = target.x + rr * np.cos(bb)
