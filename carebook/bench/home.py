@@ -15,6 +15,7 @@ import time
 from collections.abc import Callable
 
 import carebook
+from carebook.commands import arguments
 
 HELP = "time the simulated home: build, steps/s with robot and person moving, camera frame"
 TARGET_BUILD = 1.0  # [s]
@@ -23,8 +24,9 @@ TARGET_STEPS = 1000.0  # [steps/s]
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print figures as JSON")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--steps", type=int, default=None, help="simulation steps to time")
+    parser.add_argument("--seed", type=arguments.seed, default=0)
+    parser.add_argument("--steps", type=arguments.count(1), default=None,
+                        help="simulation steps to time")
 
 
 def measure(seed: int = 0, steps: int | None = None) -> dict:

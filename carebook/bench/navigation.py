@@ -41,6 +41,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from carebook.commands import arguments
 from carebook.skills.navigation import dwa
 from carebook.skills.navigation.astar import astar
 from carebook.skills.navigation.costmap import Costmap, disc_points
@@ -57,9 +58,10 @@ HELP = "D* Lite replanning vs A*, first-plan and DWA step times, navigation succ
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
-    parser.add_argument("--seed", type=int, default=0, help="seed of every random draw")
-    parser.add_argument("--insertions", type=int, default=50, help="obstacles per kind")
-    parser.add_argument("--pairs", type=int, default=100,
+    parser.add_argument("--seed", type=arguments.seed, default=0, help="seed of every random draw")
+    parser.add_argument("--insertions", type=arguments.count(1), default=50,
+                        help="obstacles per kind")
+    parser.add_argument("--pairs", type=arguments.count(0), default=100,
                         help="start/goal pairs per layout for the success rate (0: skip)")
 
 

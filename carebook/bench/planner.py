@@ -27,6 +27,7 @@ import subprocess
 import sys
 import time
 
+from carebook.commands import arguments
 from carebook.planner import PlannerOptions, plan, validate
 from carebook.planner.families import FAMILIES
 from carebook.resources import PROTOCOLS
@@ -62,7 +63,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="family to run (repeatable; default: all three)")
     parser.add_argument("--sizes", type=sizes, default="5,10,20,40,80",
                         help="comma-separated sizes (default 5,10,20,40,80)")
-    parser.add_argument("--time-limit", type=float, default=60.0, metavar="S",
+    parser.add_argument("--time-limit", type=arguments.positive_seconds, default=60.0, metavar="S",
                         help="planning time limit per instance (default 60 s)")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
     parser.add_argument("--no-process", action="store_true",
@@ -71,15 +72,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="also print a cProfile summary of the largest instance")
 
 
+#: Largest instance size accepted: beyond it building the instance alone takes minutes.
+MAX_SIZE = 1000
+
+
 def sizes(text: str) -> list[int]:
     """``"5,10,20"`` -> ``[5, 10, 20]``; anything else is refused (argparse: exit 2)."""
     try:
         values = [int(part) for part in text.split(",") if part.strip()]
     except ValueError:
         values = []
-    if not values or min(values) < 1:
+    if not values or min(values) < 1 or max(values) > MAX_SIZE:
         raise argparse.ArgumentTypeError(
-            f"expected positive integers separated by commas, got {text!r}")
+            f"expected whole numbers from 1 to {MAX_SIZE} separated by commas, got {text!r}")
     return values
 
 

@@ -13,6 +13,7 @@ import argparse
 from pathlib import Path
 
 from carebook.atomic import write_text
+from carebook.commands import arguments
 from carebook.planner import plan, validate
 from carebook.planner.wording import as_plain, as_text
 from carebook.resources import PROTOCOLS
@@ -25,7 +26,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="folder for plans and figures (default: out)")
     parser.add_argument("--layout", default="default",
                         help="home layout for the 3D view (default: default)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the simulated home")
+    parser.add_argument("--seed", type=arguments.seed, default=0, help="seed of the simulated home")
 
 
 def run(args: argparse.Namespace) -> int:

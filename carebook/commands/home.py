@@ -4,21 +4,27 @@ from __future__ import annotations
 
 import argparse
 
+from carebook.commands import arguments
+
 HELP = "build a simulated home from a layout; print it and export a static 3D view (HTML)"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--layout", default="default",
                         help="layout name (default, apartment) or path to a .yaml file")
-    parser.add_argument("--html", metavar="PATH", help="write a self-contained meshcat page")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the person's routine")
+    parser.add_argument("--html", metavar="PATH", type=arguments.output_path,
+                        help="write a self-contained meshcat page")
+    parser.add_argument("--seed", type=arguments.seed, default=0,
+                        help="seed of the person's routine")
     parser.add_argument("--start", default="19:00", help="start time HH:MM (default 19:00)")
-    parser.add_argument("--run", metavar="MINUTES", type=float, default=0.0,
+    parser.add_argument("--run", metavar="MINUTES",
+                        type=arguments.duration(maximum=7 * 24 * 60), default=0.0,
                         help="run the home for this many simulated minutes (animated in --html)")
     parser.add_argument("--script", help="scripted scenario, e.g. opens_door_2200")
     parser.add_argument("--camera", default="overview", choices=("top", "overview", "robot_eye"),
                         help="camera preset of the 3D view (default overview)")
-    parser.add_argument("--map-xml", metavar="PATH", help="write the semantic map as XML")
+    parser.add_argument("--map-xml", metavar="PATH", type=arguments.output_path,
+                        help="write the semantic map as XML")
 
 
 def run(args: argparse.Namespace) -> int:

@@ -12,6 +12,7 @@ import json
 import sys
 from pathlib import Path
 
+from carebook.commands import arguments
 from carebook.errors import CarebookError
 from carebook.pddl import load_domain, load_problem
 from carebook.planner import PlanGraph, PlannerOptions, ground, plan, validate
@@ -30,9 +31,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "cff: Contingent-FF's layered plan format")
     parser.add_argument("--json", action="store_true",
                         help="print the plan graph as JSON instead")
-    parser.add_argument("--figure", type=Path, metavar="FILE",
+    parser.add_argument("--figure", type=arguments.output_path, metavar="FILE",
                         help="also draw the plan to FILE (.svg, .png or .pdf)")
-    parser.add_argument("--time-limit", type=float, default=60.0, metavar="S",
+    parser.add_argument("--time-limit", type=arguments.positive_seconds, default=60.0, metavar="S",
                         help="give up after S seconds (default 60)")
     parser.add_argument("--from-cff", type=Path, metavar="PLANFILE",
                         help="read a Contingent-FF plan from PLANFILE instead of planning, "
