@@ -89,7 +89,7 @@ def test_bench_refuses_bad_sizes(capsys, sizes):
     with pytest.raises(SystemExit) as stop:
         main(["bench", "planner", "--sizes", sizes, "--no-process"])
     assert stop.value.code == 2
-    assert "positive integers" in capsys.readouterr().err
+    assert "whole numbers from 1 to" in capsys.readouterr().err
 
 
 def test_demo_writes_plans_and_figures(capsys, tmp_path):
