@@ -2,8 +2,14 @@
 
 from __future__ import annotations
 
+import time
+
+import pytest
+
 from carebook.pddl import parse_domain, parse_problem
 from carebook.planner import PlanGraph, PlannerOptions, ground, plan, validate
+from carebook.planner.families import FAMILIES
+from carebook.planner.grounding import GroundingTimeoutError
 
 ROOMS_DOMAIN = """
 (define (domain rooms)
@@ -166,3 +172,15 @@ def test_json_schema_and_round_trip(medication):
     again = PlanGraph.from_json(data)
     assert again.same_plan(graph)
     assert validate(again, domain, problem)
+
+
+def test_grounding_stops_at_its_deadline_and_plan_reports_a_timeout():
+    domain, problem = FAMILIES["escalation"].instance(100)  # 10,000 bindings of one schema
+    with pytest.raises(GroundingTimeoutError):
+        ground(domain, problem, deadline=time.perf_counter())
+    assert len(ground(domain, problem, deadline=time.perf_counter() + 600).actions) == len(
+        ground(domain, problem).actions)
+    graph = plan(domain, problem, PlannerOptions(time_limit=1e-9))
+    assert graph.status == "timeout" and not graph.solved
+    assert graph.reason == "gave up: time limit of 1e-09 s reached while grounding"
+    assert plan(domain, problem).solved  # the same instance, given time

@@ -12,6 +12,7 @@ initial belief is the list of worlds allowed by ``unknown``/``oneof``/``or``
 from __future__ import annotations
 
 import itertools
+import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 
@@ -33,6 +34,16 @@ from carebook.pddl import (
 
 #: A compiled condition: ("true",) ("false",) ("atom", i) ("not", c) ("and", cs) ("or", cs)
 Condition = tuple
+#: bindings instantiated between two looks at the clock (a look costs about one binding)
+CLOCK_EVERY = 4096
+
+
+class GroundingTimeoutError(Exception):
+    """Grounding passed its deadline (:func:`ground`'s ``deadline``).
+
+    Not a :class:`~carebook.errors.CarebookError`: running out of time is a planner
+    status (``"timeout"``), which :func:`carebook.planner.plan` reports.
+    """
 
 
 @dataclass(frozen=True)
@@ -139,7 +150,10 @@ def _atom_key(predicate: str, args: Sequence[str]) -> str:
 class _Grounder:
     """Instantiates formulas of one domain/problem pair (see :func:`ground`)."""
 
-    def __init__(self, domain: Domain, problem: Problem) -> None:
+    def __init__(self, domain: Domain, problem: Problem,
+                 deadline: float | None = None) -> None:
+        self.deadline = deadline
+        self._until_clock = CLOCK_EVERY
         self.domain = domain
         self.problem = problem
         self.objects_of = domain.objects_by_type(problem.objects)
@@ -180,7 +194,16 @@ class _Grounder:
         names = [p.name for p in params]
         pools = [self.objects_of.get(p.type, []) for p in params]
         for combo in itertools.product(*pools):
+            self._until_clock -= 1
+            if not self._until_clock:
+                self._look_at_clock()
             yield dict(zip(names, combo, strict=True))
+
+    def _look_at_clock(self) -> None:
+        self._until_clock = CLOCK_EVERY
+        if self.deadline is not None and time.perf_counter() > self.deadline:
+            raise GroundingTimeoutError(f"grounding {self.domain.name}/{self.problem.name} "
+                                   "passed the deadline")
 
     # -- conditions -----------------------------------------------------------------
     def condition(self, formula: Formula | None, binding: dict[str, str]) -> Condition:
@@ -249,20 +272,29 @@ class _Grounder:
                             effects, observe)
 
 
-def ground(domain: Domain, problem: Problem) -> GroundTask:
+def ground(domain: Domain, problem: Problem, deadline: float | None = None) -> GroundTask:
     """Ground ``problem`` against ``domain``.
 
     Parameters
     ----------
     domain, problem
         Parsed PDDL (see :mod:`carebook.pddl`).
+    deadline
+        A :func:`time.perf_counter` value; past it grounding stops (the clock is read
+        every :data:`CLOCK_EVERY` bindings, so it overshoots by milliseconds at most).
+        ``None``: no limit.
 
     Returns
     -------
     GroundTask
         Fluents, reachable-by-static-precondition actions, the initial worlds and the goal.
+
+    Raises
+    ------
+    GroundingTimeoutError
+        If ``deadline`` passed before grounding was done.
     """
-    g = _Grounder(domain, problem)
+    g = _Grounder(domain, problem, deadline)
     actions = []
     for schema in domain.actions:
         for binding in g.bindings(schema.parameters):

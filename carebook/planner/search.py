@@ -44,7 +44,7 @@ from typing import TypeVar
 from carebook.pddl import Domain, Problem
 from carebook.planner.belief import Belief, BeliefSpace
 from carebook.planner.graph import GOAL, PlanGraph, PlanNode
-from carebook.planner.grounding import GroundTask, ground
+from carebook.planner.grounding import GroundingTimeoutError, GroundTask, ground
 from carebook.planner.heuristic import INFINITY, RelaxedPlanHeuristic
 
 #: a marked connector: the action index and its children (one, or two for sensing)
@@ -107,7 +107,7 @@ class _AndOrSearch:
             raise _LimitReachedError(
                 f"node limit of {self.options.node_limit} belief states reached")
         if self.expanded % 256 == 0 and time.perf_counter() > self.deadline:
-            raise _LimitReachedError(f"time limit of {self.options.time_limit:g} s reached")
+            raise _LimitReachedError(f"{_time_limit(self.options)} reached")
 
     # -- weak plans --------------------------------------------------------------------
     def weak_plan(self, start: Belief) -> list[Step] | None:
@@ -297,8 +297,9 @@ def plan_task(task: GroundTask, options: PlannerOptions | None = None,
     """Plan for an already grounded task (see :func:`plan`)."""
     options = options or PlannerOptions()
     started = time.perf_counter() if started is None else started
+    deadline = started + options.time_limit
     space = BeliefSpace(task)
-    search = _AndOrSearch(space, options, started + options.time_limit)
+    search = _AndOrSearch(space, options, deadline)
     root = space.initial
 
     def finish(status: str, reason: str = "", root_id: str | None = None,
@@ -313,6 +314,8 @@ def plan_task(task: GroundTask, options: PlannerOptions | None = None,
     if space.contradictory:
         return finish("unsolvable", "the initial state is contradictory: no world satisfies "
                       "its oneof/or constraints")
+    if time.perf_counter() > deadline:  # building the belief space took it all
+        return finish("timeout", f"gave up: {_time_limit(options)} reached before the search")
     try:
         if not search.search(root):
             return finish("unsolvable", "no sequence of actions reaches the goal in every "
@@ -340,4 +343,14 @@ def plan(domain: Domain, problem: Problem, options: PlannerOptions | None = None
         plan graph in which equal belief states share one node.
     """
     started = time.perf_counter()
-    return plan_task(ground(domain, problem), options, started)
+    options = options or PlannerOptions()
+    try:
+        task = ground(domain, problem, deadline=started + options.time_limit)
+    except GroundingTimeoutError:
+        return PlanGraph("timeout", seconds=time.perf_counter() - started,
+                         reason=f"gave up: {_time_limit(options)} reached while grounding")
+    return plan_task(task, options, started)
+
+
+def _time_limit(options: PlannerOptions) -> str:
+    return f"time limit of {options.time_limit:g} s"
