@@ -68,10 +68,15 @@ def test_unsolvable_exits_1_with_a_sentence(capsys, tmp_path):
     assert out.startswith("The problem has no plan")
 
 
-def test_bad_figure_suffix_is_a_clean_error(capsys, tmp_path):
-    code, _, err = run(capsys, "plan", pddl_path("medication", "domain.pddl"),
-                       pddl_path("medication", "problem.pddl"), "--figure", tmp_path / "x.txt")
-    assert code == 2 and ".svg" in err
+@pytest.mark.parametrize("name", ["x.txt", "out.xyz", "plan"])
+def test_bad_figure_suffix_is_refused_before_planning(capsys, tmp_path, name):
+    with pytest.raises(SystemExit) as stop:
+        main(["plan", str(pddl_path("medication", "domain.pddl")),
+              str(pddl_path("medication", "problem.pddl")), "--figure", str(tmp_path / name)])
+    out, err = capsys.readouterr()
+    assert stop.value.code == 2 and "--figure" in err and ".svg, .png or .pdf" in err
+    assert out == ""  # no plan printed: it stopped before planning
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_unwritable_outputs_are_clean_errors(capsys, tmp_path):
@@ -142,6 +147,39 @@ def test_unreadable_cff_plan_exits_2(capsys, tmp_path):
     assert code == 2 and f"{plan_file}:2:" in err and "Traceback" not in err
     code, _, err = run(capsys, "plan", "--from-cff", tmp_path / "missing.cff", domain, problem)
     assert code == 2 and "missing.cff" in err
+
+
+@pytest.mark.parametrize("content", [b"\xff\xfe\x00binary\x80", None, "folder"])
+def test_cff_plan_file_not_text_missing_or_folder_exits_2(capsys, tmp_path, content):
+    domain, problem = (pddl_path("medication", f) for f in ("domain.pddl", "problem.pddl"))
+    plan_file = tmp_path / "bin.pddl"
+    if content == "folder":
+        plan_file.mkdir()
+    elif content is not None:
+        plan_file.write_bytes(content)
+    code, out, err = run(capsys, "plan", domain, problem, "--from-cff", plan_file)
+    assert code == 2 and out == "" and "Traceback" not in err
+    assert err.startswith(f"carebook: error: {plan_file}: ")
+    expected = {"folder": "Is a directory", None: "No such file"}.get(content, "not UTF-8 text")
+    assert expected in err
+
+
+def test_plan_time_limit_is_kept_while_grounding(capsys, tmp_path):
+    from carebook.planner.families import ESCALATION_DOMAIN, escalation_problem
+
+    domain, problem = tmp_path / "d.pddl", tmp_path / "p.pddl"
+    domain.write_text(ESCALATION_DOMAIN)
+    problem.write_text(escalation_problem(100))  # 10,000 bindings of give_next_prompt
+    code, out, _ = run(capsys, "plan", domain, problem, "--time-limit", "1e-9")
+    assert code == 1 and out.startswith("No plan found in time")
+    assert "time limit of 1e-09 s reached while grounding" in out
+
+
+def test_bench_profile_keeps_json_stdout_pure(capsys):
+    code, out, err = run(capsys, "bench", "planner", "--family", "escalation", "--sizes", "3",
+                         "--no-process", "--profile", "--json")
+    assert code == 0 and json.loads(out)["families"][0]["status"] == "solved"
+    assert "function calls" in err and "tottime" in err
 
 
 def test_bench_planner_prints_validated_figures(capsys):

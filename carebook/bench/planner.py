@@ -69,7 +69,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-process", action="store_true",
                         help="skip the whole-process timing of each instance")
     parser.add_argument("--profile", action="store_true",
-                        help="also print a cProfile summary of the largest instance")
+                        help="also print a cProfile summary of the largest instance "
+                             "(on stderr with --json)")
 
 
 #: Largest instance size accepted: beyond it building the instance alone takes minutes.
@@ -164,8 +165,9 @@ def run(args: argparse.Namespace) -> int:
                   f"{'valid' if row['valid'] else 'NOT VALID'}")
         print("\nevery solved plan above was validated in every initial world "
               "(world by world, or on factored beliefs when there are too many)")
-    if args.profile:
-        print(profile(families[-1], max(args.sizes), args.time_limit))
+    if args.profile:  # with --json on stderr, so stdout stays one JSON document
+        print(profile(families[-1], max(args.sizes), args.time_limit),
+              file=sys.stderr if args.json else sys.stdout)
     ok = all(r["valid"] is not False for r in rows) and all(r["valid"] for r in protocols)
     return 0 if ok else 1
 

@@ -13,10 +13,9 @@ import sys
 from pathlib import Path
 
 from carebook.commands import arguments
-from carebook.errors import CarebookError
 from carebook.pddl import load_domain, load_problem
 from carebook.planner import PlanGraph, PlannerOptions, ground, plan, validate
-from carebook.planner.cff import read_cff, write_cff
+from carebook.planner.cff import read_cff, read_cff_file, write_cff
 from carebook.planner.wording import as_plain, as_text
 
 HELP = "plan a contingent care protocol (PDDL domain + problem) and print the plan"
@@ -31,7 +30,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "cff: Contingent-FF's layered plan format")
     parser.add_argument("--json", action="store_true",
                         help="print the plan graph as JSON instead")
-    parser.add_argument("--figure", type=arguments.output_path, metavar="FILE",
+    parser.add_argument("--figure", type=figure_path, metavar="FILE",
                         help="also draw the plan to FILE (.svg, .png or .pdf)")
     parser.add_argument("--time-limit", type=arguments.positive_seconds, default=60.0, metavar="S",
                         help="give up after S seconds (default 60)")
@@ -40,14 +39,27 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "and validate it")
 
 
+#: The figure formats (matplotlib's, chosen by the suffix; see carebook.ui.plan_figure).
+FIGURE_SUFFIXES = (".svg", ".png", ".pdf")
+
+
+def figure_path(text: str) -> Path:
+    """``--figure FILE``: a file to write ending in .svg, .png or .pdf.
+
+    Checked by the parser, so a wrong suffix is refused before any planning.
+    """
+    path = arguments.output_path(text)
+    if path.suffix.lower() not in FIGURE_SUFFIXES:
+        raise argparse.ArgumentTypeError(
+            f"{text}: a figure must end in .svg, .png or .pdf")
+    return path
+
+
 def run(args: argparse.Namespace) -> int:
     domain = load_domain(args.domain)
     problem = load_problem(args.problem, domain=domain)
     if args.from_cff is not None:
-        try:
-            text = args.from_cff.read_text(encoding="utf-8")
-        except OSError as error:
-            raise CarebookError(f"cannot read {args.from_cff}: {error.strerror}") from error
+        text = read_cff_file(args.from_cff)
         graph = read_cff(text, ground(domain, problem), str(args.from_cff))
         verdict = validate(graph, domain, problem)
         if not verdict:

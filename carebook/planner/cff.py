@@ -23,6 +23,7 @@ tree.  Reading merges steps with equal action and equal sons again, so
 
 from __future__ import annotations
 
+import os
 import re
 
 from carebook.errors import CarebookError
@@ -44,6 +45,26 @@ class PlanFormatError(CarebookError, ValueError):
     def __init__(self, message: str, file: str = "<string>", line: int | None = None) -> None:
         self.message, self.file, self.line = message, file, line
         super().__init__(f"{file}:{line}: {message}" if line else f"{file}: {message}")
+
+
+def read_cff_file(path: str | os.PathLike[str]) -> str:
+    """The text of a plan file, as UTF-8.
+
+    Raises
+    ------
+    PlanFormatError
+        Naming the file, if it is missing, a folder, unreadable or not UTF-8 text (the
+        same words as :func:`carebook.pddl.load_domain` uses for a PDDL file).
+    """
+    name = os.fspath(path)
+    try:
+        with open(name, encoding="utf-8") as handle:
+            return handle.read()
+    except UnicodeDecodeError as error:
+        raise PlanFormatError(f"not UTF-8 text: {error.reason}", name) from None
+    except OSError as error:
+        raise PlanFormatError(f"cannot read the file: {error.strerror or error}",
+                              name) from None
 
 
 def write_cff(graph: PlanGraph) -> str:
