@@ -54,7 +54,15 @@ def test_customize_spelling_json_and_protocols_subcommands(capsys, tmp_path):
     assert code == 0 and "version 2 reverts to version 0" in out
     code, out, _ = run(capsys, "protocols", "history", "wandering", "--store", store,
                        "--json")
-    assert [v["version"] for v in json.loads(out)] == [0, 1, 2]
+    history = json.loads(out)
+    assert [v["version"] for v in history] == [0, 1, 2]
+    code, out, _ = run(capsys, "protocols", "revert", "wandering", "1", "--store", store,
+                       "--json")
+    reverted = json.loads(out)  # pure JSON, an entry of history --json plus the protocol
+    assert code == 0 and reverted["protocol"] == "wandering"
+    assert reverted["version"] == 3 and reverted["reverts"] == 1 and reverted["role"] == "write"
+    assert set(reverted) == {"protocol", *history[0]}
+    assert any("the robot calls the police" in line for line in reverted["changes"])
 
 
 def test_an_unwritable_store_is_a_clean_error(capsys, tmp_path):

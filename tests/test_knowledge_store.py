@@ -112,7 +112,7 @@ def test_a_failed_write_leaves_nothing(store, find_bottle, monkeypatch):
         raise OSError("disk full")
 
     monkeypatch.setattr(module.os, "rename", broken)
-    with pytest.raises(OSError, match="disk full"):
+    with pytest.raises(StoreError, match="disk full; nothing was written"):
         store.save(find_bottle, "write")
     assert list((store.root / "medication").iterdir()) == []
 

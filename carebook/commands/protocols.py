@@ -10,9 +10,13 @@ from __future__ import annotations
 
 import argparse
 import json
+from typing import TYPE_CHECKING
 
 from carebook.commands.customize import add_store_arguments
 from carebook.resources import PROTOCOLS
+
+if TYPE_CHECKING:
+    from carebook.knowledge.store import Version
 
 HELP = "the saved versions of care protocols: history, diff, revert"
 
@@ -48,12 +52,16 @@ def _store(args: argparse.Namespace):
     return ProtocolStore(args.store)
 
 
+def version_json(version: Version) -> dict:
+    """One version as ``history --json`` lists it (``revert --json`` prints the new one)."""
+    return {"version": version.number, "time": version.time, "role": version.role,
+            "reverts": version.reverts, "changes": list(version.changes)}
+
+
 def show_history(args: argparse.Namespace) -> int:
     versions = _store(args).history(args.protocol, args.role)
     if args.json:
-        print(json.dumps([{"version": v.number, "time": v.time, "role": v.role,
-                           "reverts": v.reverts, "changes": list(v.changes)}
-                          for v in versions], indent=2))
+        print(json.dumps([version_json(v) for v in versions], indent=2))
         return 0
     for version in versions:
         print(version.summary())
@@ -72,6 +80,9 @@ def show_diff(args: argparse.Namespace, old: int, new: int) -> int:
 
 def revert(args: argparse.Namespace, number: int) -> int:
     version = _store(args).revert(args.protocol, number, args.role)
+    if args.json:
+        print(json.dumps({"protocol": args.protocol, **version_json(version)}, indent=2))
+        return 0
     print(f"== {args.protocol}: version {version.number} reverts to version {number}")
     print("\n".join(version.changes) or "No change to the plan.")
     return 0

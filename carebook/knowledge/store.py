@@ -118,11 +118,16 @@ class ProtocolStore:
         return self.root / protocol
 
     def numbers(self, protocol: str) -> list[int]:
+        """The saved version numbers of ``protocol`` (folders ``vNNNN``), ascending."""
         folder = self._folder(protocol)
         if not folder.is_dir():
             return []
-        return sorted(int(m.group(1)) for p in folder.iterdir()
-                      if p.is_dir() and (m := _VERSION.match(p.name)))
+        try:
+            return sorted(int(m.group(1)) for p in folder.iterdir()
+                          if p.is_dir() and (m := _VERSION.match(p.name)))
+        except OSError as error:
+            raise StoreError(f"cannot read the store folder {folder}: "
+                             f"{error.strerror or error}") from None
 
     def _baseline(self, protocol: str) -> Version:
         domain, problem = baseline(protocol)
@@ -136,13 +141,18 @@ class ProtocolStore:
         if not folder.is_dir():
             have = ", ".join(str(n) for n in [0, *self.numbers(protocol)])
             raise StoreError(f"{protocol} has no version {number}; versions: {have}")
-        meta = json.loads((folder / "meta.json").read_text(encoding="utf-8"))
-        return Version(protocol, number, meta["time"], meta["role"],
-                       yaml.safe_load((folder / "answers.yaml").read_text("utf-8")) or {},
-                       tuple(meta.get("changes", ())), meta.get("reverts"),
-                       (folder / "domain.pddl").read_text(encoding="utf-8"),
-                       (folder / "problem.pddl").read_text(encoding="utf-8"),
-                       json.loads((folder / "plan.json").read_text(encoding="utf-8")))
+        meta = _meta(folder / "meta.json", _json(folder / "meta.json"))
+        answers = _load(folder / "answers.yaml", yaml.safe_load, "YAML") or {}
+        if not isinstance(answers, dict):
+            raise _damaged(folder / "answers.yaml", "expected a mapping of answers")
+        plan = _json(folder / "plan.json")
+        try:
+            PlanGraph.from_json(plan)
+        except (AttributeError, KeyError, TypeError, ValueError):
+            raise _damaged(folder / "plan.json", "not a carebook plan graph") from None
+        return Version(protocol, number, meta["time"], meta["role"], answers,
+                       tuple(meta["changes"]), meta["reverts"],
+                       _text(folder / "domain.pddl"), _text(folder / "problem.pddl"), plan)
 
     def version(self, protocol: str, number: int, role: Role | str = Role.READ) -> Version:
         """Version ``number`` of ``protocol`` (0: the baseline)."""
@@ -214,11 +224,71 @@ class ProtocolStore:
                     handle.write(text)
                     handle.flush()
                     os.fsync(handle.fileno())
-            os.rename(temporary, folder / f"v{number:04d}")  # atomic: all or nothing
+            # atomic, all or nothing; never replaces: a non-empty folder or a file in the
+            # way makes it fail, and an empty leftover folder was counted in ``number``
+            os.rename(temporary, folder / f"v{number:04d}")
+        except OSError as error:
+            shutil.rmtree(temporary, ignore_errors=True)
+            raise StoreError(f"cannot save version {number} in {folder}: "
+                             f"{error.strerror or error}; nothing was written") from None
         except BaseException:
             shutil.rmtree(temporary, ignore_errors=True)
             raise
         return self._read(protocol, number)
+
+
+# -- reading a version's files: a damaged store is named, never a traceback --------------
+#: meta.json's fields and the types they must have
+_META = {"time": (str,), "role": (str,), "changes": (list,), "reverts": (int, type(None))}
+_JSON_NAMES = {str: "a string", list: "a list", int: "a whole number", dict: "an object",
+               type(None): "null", float: "a number", bool: "true/false"}
+
+
+def _damaged(path: Path, what: str) -> StoreError:
+    return StoreError(f"{path}: damaged protocol store: {what}")
+
+
+def _text(path: Path) -> str:
+    """A version file's text; a missing file means the folder was changed from outside."""
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise _damaged(path, f"the file is missing (carebook writes whole versions only, "
+                             f"so {path.parent.name} was changed by something else; "
+                             f"move that folder out of the store)") from None
+    except UnicodeDecodeError as error:
+        raise _damaged(path, f"not UTF-8 text: {error.reason}") from None
+    except OSError as error:
+        raise _damaged(path, f"cannot read the file: {error.strerror or error}") from None
+
+
+def _load(path: Path, parse: Callable[[str], Any], language: str) -> Any:
+    try:
+        return parse(_text(path))
+    except (ValueError, yaml.YAMLError) as error:  # JSONDecodeError is a ValueError
+        raise _damaged(path, f"not valid {language}: {error}") from None
+
+
+def _json(path: Path) -> Any:
+    return _load(path, json.loads, "JSON")
+
+
+def _meta(path: Path, meta: Any) -> dict[str, Any]:
+    """meta.json checked: an object with the fields of :data:`_META`."""
+    if not isinstance(meta, dict):
+        raise _damaged(path, f"expected a JSON object, got {_JSON_NAMES[type(meta)]}")
+    meta = {"changes": [], "reverts": None, **meta}
+    for key, types in _META.items():
+        if key not in meta:
+            raise _damaged(path, f"the field {key!r} is missing")
+        value = meta[key]
+        if not isinstance(value, types) or isinstance(value, bool):
+            expected = " or ".join(_JSON_NAMES[t] for t in types)
+            raise _damaged(path, f"the field {key!r} should be {expected}, "
+                                 f"got {json.dumps(value)}")
+    if not all(isinstance(line, str) for line in meta["changes"]):
+        raise _damaged(path, "the field 'changes' should be a list of strings")
+    return meta
 
 
 def _plan_lines(old: Version, new: Version) -> tuple[str, ...]:
