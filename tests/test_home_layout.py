@@ -95,6 +95,28 @@ def _write(tmp_path: Path, mutate) -> Path:
     (lambda d: d["sensors"][0].update(kind="smoke"), "sensors[0].kind"),
     (lambda d: d["schedule"].update(medication=["8 pm"]), "schedule.medication"),
     (lambda d: d["person"].update(start="garden"), "person.start"),
+    # values: finite, positive, house-sized, in place (found by a bad-input review)
+    (lambda d: d["furniture"]["sofa"].update(size=[float("nan"), 0.8, 0.45]),
+     "furniture.sofa.size"),
+    (lambda d: d["charging_station"].update(at=[float("inf"), 4.0]), "charging_station.at"),
+    (lambda d: d["doors"]["front"].update(at=[float("nan"), 2.0]), "doors.front.at"),
+    (lambda d: d["sensors"][4].update(radius=float("inf")), "sensors[4].radius"),
+    (lambda d: d["walls"].update(height=10**400), "walls.height"),
+    (lambda d: d["doors"]["front"].update(width=100), "doors.front.width"),
+    (lambda d: d["doors"]["hall_kitchen"].update(width=3.6), "doors.hall_kitchen.width"),
+    (lambda d: d["doors"]["front"].update(at=[3.0, 2.0]), "doors.front.at"),  # inner wall
+    (lambda d: d["furniture"]["sofa"].update(center=[50, 1.6]), "furniture.sofa.center"),
+    (lambda d: d["furniture"]["sofa"].update(center=[1.0, 1.0]), "furniture.sofa.center"),
+    (lambda d: d["furniture"]["sofa"].update(size=[1.8, 0.8, 500]), "furniture.sofa.size"),
+    (lambda d: d["furniture"]["sofa"].update(color=[255, 0, 0]), "furniture.sofa.color"),
+    (lambda d: d["rooms"]["living_room"].update(rect=[3, 3.5, 7, 800000]),
+     "rooms.living_room.rect"),
+    (lambda d: d["rooms"].update(annex={"rect": [150, 0, 153, 3]}), "rooms"),
+    (lambda d: d["objects"]["cup"].update(size=[0.08, 0.0, 0.1]), "objects.cup.size"),
+    (lambda d: d["objects"]["cup"].update(offset=[5.0, 0.0]), "objects.cup.offset"),
+    (lambda d: d["charging_station"].update(at=[-5.0, 2.0]), "charging_station.at"),
+    (lambda d: d["robot"].update(start=[50.0, 2.0, 0.0]), "robot.start"),
+    (lambda d: d["spots"]["outside"].update(at=[-1e6, 2.0]), "spots.outside.at"),
 ])
 def test_malformed_layout_names_file_and_field(tmp_path: Path, mutate, field: str) -> None:
     path = _write(tmp_path, mutate)
@@ -112,6 +134,41 @@ def test_missing_and_non_yaml_files(tmp_path: Path) -> None:
     bad.write_text("rooms: [unclosed\n")
     with pytest.raises(LayoutError, match="not valid YAML"):
         load_layout(bad)
+
+
+@pytest.mark.parametrize(("content", "message"), [
+    (bytes(range(256)), "not UTF-8 text"),
+    (b"[" * 100_000, "not a usable YAML layout"),
+    (b"name: " + b"9" * 5000, "not a usable YAML layout"),
+    (b"rooms: !!python/object:os.system x\n", "not valid YAML"),
+])
+def test_unreadable_layout_files_name_the_file(tmp_path: Path, content: bytes,
+                                               message: str) -> None:
+    path = tmp_path / "bin.yaml"
+    path.write_bytes(content)
+    with pytest.raises(LayoutError, match=message) as error:
+        load_layout(path)
+    assert str(path) in str(error.value) and error.value.field == "<file>"
+
+
+def test_a_folder_or_an_unknown_name_is_a_layout_error(tmp_path: Path) -> None:
+    folder = tmp_path / "homes.yaml"
+    folder.mkdir()
+    for path in (folder, tmp_path):
+        with pytest.raises(LayoutError, match="is a folder"):
+            load_layout(path)
+    with pytest.raises(LayoutError, match="shipped layouts: apartment, default"):
+        load_layout("nope")
+
+
+def test_yaml_aliases_are_checked_once_not_once_per_use(tmp_path: Path) -> None:
+    text = carebook.asset_path("homes", "default.yaml").read_text()
+    bomb = "".join(f"l{i}: &l{i} [{', '.join([f'*l{i - 1}'] * 10)}]\n" for i in range(1, 9))
+    path = tmp_path / "aliases.yaml"  # 10**8 numbers if every alias were walked anew
+    path.write_text(text + "l0: &l0 [.nan]\n" + bomb)
+    with pytest.raises(LayoutError, match="finite") as error:
+        load_layout(path)
+    assert error.value.field.startswith("l")
 
 
 def test_each_home_owns_its_client_and_closes_it() -> None:
