@@ -8,7 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from carebook.home import Home, SemanticMap, load_layout, occupancy_grid
+from carebook.errors import CarebookError
+from carebook.home import Home, HomeError, SemanticMap, load_layout, occupancy_grid
 from carebook.home.bullet import pb
 
 
@@ -100,3 +101,26 @@ def test_physics_keeps_objects_on_their_furniture() -> None:
             home.step()
         for name, pos in before.items():
             assert home.object_position(name) == pytest.approx(pos, abs=0.01), name
+
+
+def test_save_to_an_unwritable_place_leaves_no_file(smap: SemanticMap, tmp_path: Path) -> None:
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder")
+    for bad in (blocker / "map.xml", tmp_path):  # under a file; a folder's own name
+        with pytest.raises(CarebookError, match="cannot write"):
+            smap.save(bad)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file"]
+    assert not list(tmp_path.parent.glob(f".{tmp_path.name}*"))  # no temporary beside it
+    assert blocker.read_text() == "not a folder"
+
+
+@pytest.mark.parametrize("content", [b"<house", b"\xff\xfe",
+                                     b'<house><room id="a" rect="1 x"/></house>'])
+def test_load_of_a_broken_map_names_the_file(tmp_path: Path, content: bytes) -> None:
+    path = tmp_path / "map.xml"
+    path.write_bytes(content)
+    with pytest.raises(HomeError, match="not a semantic map") as error:
+        SemanticMap.load(path)
+    assert str(path) in str(error.value)
+    with pytest.raises(HomeError, match="cannot read"):
+        SemanticMap.load(tmp_path / "missing.xml")

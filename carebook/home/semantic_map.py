@@ -22,6 +22,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from carebook.atomic import write_text
+from carebook.home.errors import HomeError
 from carebook.home.grid import occupancy_grid
 from carebook.home.layout import Layout
 from carebook.home.robot_geometry import robot_geometry
@@ -253,16 +255,30 @@ class SemanticMap:
             _tuple(e.get("color")), _tuple(e.get("pose")), room, parent, e.get("relation"))
 
     def save(self, path: str | Path) -> Path:
-        """Write the XML to ``path`` (atomically: no half-written file on error)."""
-        path = Path(path)
-        tmp = path.with_suffix(path.suffix + ".tmp")
-        tmp.write_text(self.to_xml(), encoding="utf-8")
-        tmp.replace(path)
-        return path
+        """Write the XML to ``path`` atomically (no half-written or temporary file).
+
+        Raises
+        ------
+        CarebookError
+            If ``path`` cannot be written (a folder, a missing permission).
+        """
+        return write_text(path, self.to_xml())
 
     @classmethod
     def load(cls, path: str | Path) -> SemanticMap:
-        return cls.from_xml(Path(path).read_text(encoding="utf-8"))
+        """Read a map written by :meth:`save`.
+
+        Raises
+        ------
+        HomeError
+            If ``path`` cannot be read or is not a semantic map's XML.
+        """
+        try:
+            return cls.from_xml(Path(path).read_text(encoding="utf-8"))
+        except OSError as error:
+            raise HomeError(f"{path}: cannot read: {error.strerror or error}") from None
+        except (UnicodeDecodeError, ET.ParseError, TypeError, ValueError) as error:
+            raise HomeError(f"{path}: not a semantic map's XML ({error})") from None
 
 
 def _small_xml(parent: ET.Element, s: SmallObject) -> None:
