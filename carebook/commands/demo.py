@@ -11,12 +11,16 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from carebook.atomic import write_text
 from carebook.commands import arguments
 from carebook.planner import plan, validate
 from carebook.planner.wording import as_plain, as_text
 from carebook.resources import PROTOCOLS
+
+if TYPE_CHECKING:  # carebook.home brings pybullet: imported only when the home is built
+    from carebook.home.layout import Layout
 
 HELP = "plan both baseline care protocols, print them in plain language, write out/"
 
@@ -30,9 +34,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from carebook.home import load_layout
     from carebook.knowledge.customise import baseline
     from carebook.ui.plan_figure import save_plan_figure
 
+    layout = load_layout(args.layout)  # a bad layout fails before anything is written
     failures = 0
     for protocol in PROTOCOLS:
         domain, problem = baseline(protocol)
@@ -52,13 +58,23 @@ def run(args: argparse.Namespace) -> int:
         write_text(folder / "plan_plain.txt", plain + "\n")
         save_plan_figure(graph, folder / "plan.svg", title=f"{protocol}: baseline plan")
         save_plan_figure(graph, folder / "plan.png", title=f"{protocol}: baseline plan")
-    write_home_view(args.layout, args.seed, args.out / "home.html")
+    write_home_view(layout, args.seed, args.out / "home.html")
     print(f"wrote plans, figures and the home's 3D view under {args.out}/")
     return 1 if failures else 0
 
 
-def write_home_view(layout: str, seed: int, path: Path) -> None:
-    """Build the simulated home and save its overview as a static meshcat page."""
+def write_home_view(layout: str | Layout, seed: int, path: Path) -> None:
+    """Build the simulated home and save its overview as a static meshcat page.
+
+    Parameters
+    ----------
+    layout
+        A layout name, a path to a layout file, or a loaded :class:`Layout`.
+    seed
+        Seed of the simulated home.
+    path
+        Where to write the page (atomically).
+    """
     from carebook.home import Home
     from carebook.ui.meshcat_view import HomeView
 
