@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import json
+import math
 import re
 
 import pytest
@@ -110,9 +111,16 @@ def test_demo_writes_plans_and_figures(capsys, tmp_path):
     page = (tmp_path / "home.html").read_text()
     assert page.startswith("<!DOCTYPE html>") and "MeshCat.Viewer" in page
     blobs = re.findall(r"data:application/octet-binary;base64,([A-Za-z0-9+/=]+)", page)
-    drawn = {umsgpack.unpackb(base64.b64decode(b)).get("path", "") for b in blobs}
+    messages = [umsgpack.unpackb(base64.b64decode(b)) for b in blobs]
+    drawn = {message.get("path", "") for message in messages}
     bodies = {path.split("/")[3] for path in drawn if path.startswith("/meshcat/home/")}
     assert {"robot", "person", "pill_box", "kitchen_table", "high_shelf"} <= bodies
+    # the robot's drive to the person is in the page as an animation of its base
+    assert "navigation to the person: succeeded" in out
+    (animation,) = [m for m in messages if m.get("type") == "set_animation"]
+    base = next(a for a in animation["animations"] if a["path"] == "/meshcat/home/robot/-1")
+    keys = next(t for t in base["clip"]["tracks"] if t["name"] == ".position")["keys"]
+    assert math.dist(keys[0]["value"][:2], keys[-1]["value"][:2]) > 1.0
 
 
 def test_plan_cff_format_and_reading_it_back(capsys, tmp_path):

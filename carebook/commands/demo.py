@@ -3,8 +3,9 @@
 Plans both baseline care protocols of seed 000 (medication reminder, preventing
 wandering at night), prints them in plain language and writes, per protocol, the plan
 as JSON, as a text tree, as plain-language steps and as a figure under ``--out``; then
-builds the default simulated home and writes its 3D view as a self-contained page
-(``home.html``).
+builds the default simulated home, lets the robot drive from its charging station to
+the person (parking pose, D* Lite at 5 Hz, dynamic window; seed 001 §4.1) and writes
+the 3D view with that drive animated as a self-contained page (``home.html``).
 """
 
 from __future__ import annotations
@@ -58,13 +59,16 @@ def run(args: argparse.Namespace) -> int:
         write_text(folder / "plan_plain.txt", plain + "\n")
         save_plan_figure(graph, folder / "plan.svg", title=f"{protocol}: baseline plan")
         save_plan_figure(graph, folder / "plan.png", title=f"{protocol}: baseline plan")
-    write_home_view(layout, args.seed, args.out / "home.html")
+    if not write_home_view(layout, args.seed, args.out / "home.html"):
+        failures += 1
     print(f"wrote plans, figures and the home's 3D view under {args.out}/")
     return 1 if failures else 0
 
 
-def write_home_view(layout: str | Layout, seed: int, path: Path) -> None:
-    """Build the simulated home and save its overview as a static meshcat page.
+def write_home_view(layout: str | Layout, seed: int, path: Path) -> bool:
+    """Build the simulated home, drive the robot to the person and save the overview,
+    with the drive animated, as a static meshcat page; returns whether the drive
+    succeeded.
 
     Parameters
     ----------
@@ -76,11 +80,20 @@ def write_home_view(layout: str | Layout, seed: int, path: Path) -> None:
         Where to write the page (atomically).
     """
     from carebook.home import Home
-    from carebook.ui.meshcat_view import HomeView
+    from carebook.skills.navigation.navigate import Navigator
+    from carebook.ui.meshcat_view import EpisodeRecorder, HomeView
 
     with Home(layout, seed=seed) as home:
         view = HomeView(home)
         view.set_camera("overview")
+        recorder = EpisodeRecorder(view, every=0.5)
+        drive = Navigator(home).go_to_person()
+        recorder.finish()
         view.save_html(path)
         print(f"== home {home.layout.name!r}: {len(home.layout.rooms)} rooms, "
-              f"{len(home.hub.sensor_ids)} smart-home sensors; 3D view in {path}")
+              f"{len(home.hub.sensor_ids)} smart-home sensors")
+        print(f"== navigation to the person: {drive.reason}"
+              f"{f' ({drive.detail})' if drive.detail else ''}, {drive.travelled:.1f} m in "
+              f"{drive.duration:.1f} s of simulated time, {drive.replans} D* Lite replans; "
+              f"3D view with the drive in {path}")
+    return drive.succeeded
