@@ -101,6 +101,7 @@ def _write(tmp_path: Path, mutate) -> Path:
     (lambda d: d["charging_station"].update(at=[float("inf"), 4.0]), "charging_station.at"),
     (lambda d: d["doors"]["front"].update(at=[float("nan"), 2.0]), "doors.front.at"),
     (lambda d: d["sensors"][4].update(radius=float("inf")), "sensors[4].radius"),
+    (lambda d: d["sensors"][4].update(radius=150), "sensors[4].radius"),
     (lambda d: d["walls"].update(height=10**400), "walls.height"),
     (lambda d: d["doors"]["front"].update(width=100), "doors.front.width"),
     (lambda d: d["doors"]["hall_kitchen"].update(width=3.6), "doors.hall_kitchen.width"),

@@ -11,6 +11,10 @@ the medication spot) and the medication schedule.
 Walls are not drawn by hand: they are the union of the room outlines, with a gap cut
 for every door (:func:`wall_segments`).  Anything malformed raises
 :class:`LayoutError` naming the file and the field.
+
+This module holds the layout's classes and reads the file; :mod:`.layout_schema` turns
+the YAML into a :class:`Layout` field by field, and :mod:`.layout_checks` checks that
+the parsed house is one a robot could live in (sizes, doors, things in their rooms).
 """
 
 from __future__ import annotations
@@ -279,14 +283,13 @@ def load_layout(layout: str | Path = "default") -> Layout:
         missing or malformed (not finite, not positive, larger than :data:`MAX_SIDE`, a
         door wider than its wall, a thing or the charging station outside every room).
     """
-    # Imported here: parsing helpers live in their own module to keep this one short.
+    # Imported here: both modules build on the classes of this one.
+    from carebook.home.layout_checks import check_layout
     from carebook.home.layout_schema import parse_layout
 
     path = resolve_layout_path(layout)
-    data = _read_yaml(path, named=path != Path(str(layout)))
-    _check_finite(data, path)
-    parsed = parse_layout(data, path)
-    _check_places(parsed)
+    parsed = parse_layout(_read_yaml(path, named=path != Path(str(layout))), path)
+    check_layout(parsed)
     return parsed
 
 
@@ -316,91 +319,6 @@ def _read_yaml(path: Path, named: bool) -> Any:
         raise fail(f"not valid YAML: {error}") from None
     except (ValueError, RecursionError) as error:  # a 5000-digit number, [[[[...]]]]
         raise fail(f"not a usable YAML layout: {str(error)[:80]}") from None
-
-
-def _check_finite(data: Any, path: Path) -> None:
-    """Every number must be finite: YAML reads ``.nan`` and ``.inf`` as numbers."""
-    stack, seen = [("", data)], set()
-    while stack:
-        where, value = stack.pop()
-        if isinstance(value, dict | list):
-            if id(value) in seen:  # YAML aliases share one object: visit it once
-                continue
-            seen.add(id(value))
-            items = value.items() if isinstance(value, dict) else enumerate(value)
-            for key, item in reversed(list(items)):
-                if isinstance(value, dict):
-                    name = f"{where}.{key}" if where else str(key)
-                else:  # a list of numbers is one field; a list of mappings has entries
-                    name = f"{where}[{key}]" if isinstance(item, dict | list) else where
-                stack.append((name, item))
-        elif isinstance(value, int | float) and not -1e300 < value < 1e300:  # nan, inf
-            raise LayoutError(path, where or "<root>",  # (an int too large for a float too)
-                              f"expected a finite number, got {str(value)[:24]}")
-
-
-def _check_places(layout: Layout) -> None:
-    """Checks across fields: sizes that fit a house, doors that fit their walls, and
-    furniture, objects, the charging station and the robot inside the rooms."""
-    def fail(field: str, message: str) -> None:
-        raise LayoutError(layout.file, field, message)
-    for name, room in layout.rooms.items():
-        x0, y0, x1, y1 = room.rect
-        if max(x1 - x0, y1 - y0) > MAX_SIDE or max(map(abs, room.rect)) > MAX_COORDINATE:
-            fail(f"rooms.{name}.rect", f"{x1 - x0:g} m x {y1 - y0:g} m: expected at most "
-                 f"{MAX_SIDE:g} m a side, within +-{MAX_COORDINATE:g} m of the origin")
-    x0, y0, x1, y1 = layout.bounds()
-    if max(x1 - x0, y1 - y0) > MAX_SIDE:
-        fail("rooms", f"the house spans {x1 - x0:g} m x {y1 - y0:g} m; at most "
-                      f"{MAX_SIDE:g} m a side")
-    for door in layout.doors.values():
-        _check_door(layout, door, fail)
-    for name, item in layout.furniture.items():
-        if max(item.size) > MAX_SIDE:
-            fail(f"furniture.{name}.size", f"{item.size} is larger than {MAX_SIDE:g} m")
-        if not layout.rooms[item.room].contains(*item.center):
-            where = layout.room_at(*item.center)
-            fail(f"furniture.{name}.center", f"{item.center} is not inside its room "
-                 f"{item.room!r}" + (f" but in {where!r}" if where != OUTSIDE else ""))
-    for name, obj in layout.objects.items():
-        if min(obj.size) <= 0 or max(obj.size) > MAX_SIDE:
-            fail(f"objects.{name}.size", f"expected three positive sizes up to {MAX_SIDE:g} m, "
-                                         f"got {obj.size}")
-        top = layout.furniture[obj.on].size
-        if math.hypot(*obj.offset) > math.hypot(top[0], top[1]) / 2:
-            fail(f"objects.{name}.offset", f"{obj.offset} is off the top of {obj.on!r}")
-    for key, colour in [*((f"furniture.{n}.color", f.color) for n, f in layout.furniture.items()),
-                        *((f"objects.{n}.color", o.color) for n, o in layout.objects.items())]:
-        if not all(0 <= c <= 1 for c in colour):
-            fail(key, f"expected red, green, blue from 0 to 1, got {colour}")
-    for key, xy in (("charging_station.at", layout.charging_station[:2]),
-                    ("robot.start", layout.robot_start[:2])):
-        if layout.room_at(*xy) == OUTSIDE:
-            fail(key, f"{xy} is not inside any room")
-    for name, xy in layout.spots.items():
-        if max(map(abs, xy)) > MAX_COORDINATE:
-            fail(f"spots.{name}.at", f"coordinates beyond +-{MAX_COORDINATE:g} m")
-    for i, sensor in enumerate(layout.sensors):
-        if sensor.radius > MAX_SIDE:
-            fail(f"sensors[{i}].radius", f"{sensor.radius:g} m is larger than {MAX_SIDE:g} m")
-
-
-def _check_door(layout: Layout, door: Door, fail: Any) -> None:
-    """A door fits in the wall its rooms share and opens from one of them to the other."""
-    along = 0 if door.axis == "x" else 1  # the coordinate that runs along the wall
-    rects = [layout.rooms[r].rect for r in door.between if r != OUTSIDE]
-    start, end = max(r[along] for r in rects), min(r[along + 2] for r in rects)
-    lo, hi = door.at[along] - door.width / 2, door.at[along] + door.width / 2
-    if lo < start - 1e-6 or hi > end + 1e-6:
-        fail(f"doors.{door.name}.width", f"{door.width:g} m is wider than the {end - start:g} m "
-                                         f"of wall it sits in")
-    step, (nx, ny) = 1e-3, door.normal  # [m] off the wall, to either side
-    for t in (lo + step, door.at[along], hi - step):
-        x, y = (t, door.at[1]) if along == 0 else (door.at[0], t)
-        sides = {layout.room_at(x + s * nx, y + s * ny) for s in (step, -step)}
-        if sides != set(door.between):
-            fail(f"doors.{door.name}.at", f"the door opens between {sorted(sides)}, not "
-                                          f"between {sorted(door.between)}")
 
 
 def available_layouts() -> list[str]:

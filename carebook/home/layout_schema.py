@@ -2,7 +2,9 @@
 
 Every check names the file and the dotted field (``doors.front.at``) in a
 :class:`~carebook.home.layout.LayoutError`, so a caregiver or student editing a layout
-knows exactly what to fix.
+knows exactly what to fix.  :func:`field_name` and :func:`entry_name` spell those
+names for this module and for :mod:`carebook.home.layout_checks`, which checks that
+the parsed fields fit together.
 """
 
 from __future__ import annotations
@@ -28,6 +30,58 @@ from carebook.home.layout import (
 _ON_LINE = 1e-6  # [m] tolerance for a door lying on a room edge
 
 
+def field_name(where: str, *keys: Any) -> str:
+    """The dotted name of a field, as every :class:`LayoutError` spells it.
+
+    Parameters
+    ----------
+    where : str
+        The enclosing field, ``""`` at the top of the file.
+    *keys : Any
+        Mapping keys below ``where``, outermost first.
+
+    Returns
+    -------
+    str
+        ``field_name("doors", "front", "at") == "doors.front.at"``; just the keys at the
+        top of the file.
+    """
+    return ".".join([where, *map(str, keys)]) if where else ".".join(map(str, keys))
+
+
+def entry_name(where: str, index: int) -> str:
+    """The name of entry ``index`` of the list field ``where``: ``sensors[2]``."""
+    return f"{where}[{index}]"
+
+
+def _field_error(path: str | Path, where: str, message: str) -> LayoutError:
+    """A :class:`LayoutError` on the field ``where`` (``"<root>"`` for the whole file)."""
+    return LayoutError(path, where or "<root>", message)
+
+
+def _check_finite(data: Any, path: Path) -> None:
+    """Every number in ``data`` must be finite: YAML reads ``.nan`` and ``.inf`` as
+    numbers.  The first one (in file order) that is not, or is too large for a float, is
+    a :class:`LayoutError`."""
+    stack, seen = [("", data)], set()
+    while stack:
+        where, value = stack.pop()
+        if isinstance(value, dict | list):
+            if id(value) in seen:  # YAML aliases share one object: visit it once
+                continue
+            seen.add(id(value))
+            items = value.items() if isinstance(value, dict) else enumerate(value)
+            for key, item in reversed(list(items)):
+                if isinstance(value, dict):
+                    name = field_name(where, key)
+                else:  # a list of numbers is one field; a list of mappings has entries
+                    name = entry_name(where, key) if isinstance(item, dict | list) else where
+                stack.append((name, item))
+        elif isinstance(value, int | float) and not -1e300 < value < 1e300:  # nan, inf
+            raise _field_error(path, where,  # (an int too large for a float too)
+                              f"expected a finite number, got {str(value)[:24]}")
+
+
 class _Fields:
     """Typed access to a mapping, raising LayoutError with the dotted field name."""
 
@@ -38,10 +92,10 @@ class _Fields:
         self.data = data
 
     def name(self, key: str) -> str:
-        return f"{self.where}.{key}" if self.where else key
+        return field_name(self.where, key)
 
     def fail(self, key: str, message: str) -> None:
-        raise LayoutError(self.path, self.name(key) if key else self.where or "<root>", message)
+        raise _field_error(self.path, self.name(key) if key else self.where, message)
 
     def has(self, key: str) -> bool:
         return key in self.data
@@ -88,7 +142,28 @@ class _Fields:
 
 
 def parse_layout(data: Any, path: Path) -> Layout:
-    """Build a :class:`Layout` from parsed YAML, checking every field."""
+    """Build a :class:`Layout` from parsed YAML, checking every field.
+
+    Parameters
+    ----------
+    data : Any
+        The parsed YAML of the layout file.
+    path : Path
+        The file, named in every error.
+
+    Returns
+    -------
+    Layout
+        The layout; :func:`carebook.home.layout_checks.check_layout` then checks that its
+        parts fit together.
+
+    Raises
+    ------
+    LayoutError
+        If a number is not finite or a field is missing, of the wrong type or refers to
+        an unknown room, door, spot or piece of furniture.
+    """
+    _check_finite(data, path)
     root = _Fields(path, data, "")
     walls = root.sub("walls", default={})
     wall_spec = WallSpec(height=walls.number("height", 2.5, positive=True),
@@ -235,7 +310,7 @@ def _sensors(root: _Fields, rooms: dict, doors: dict, spots: dict) -> tuple[Sens
         root.fail("sensors", "expected a list")
     sensors, seen = [], set()
     for i, entry in enumerate(raw):
-        item = _Fields(root.path, entry, f"sensors[{i}]")
+        item = _Fields(root.path, entry, entry_name(root.name("sensors"), i))
         sid, kind = item.text("id"), item.text("kind")
         if sid in seen:
             item.fail("id", f"duplicate sensor id {sid!r}")
