@@ -93,3 +93,47 @@ def test_knowledge_imports_without_widgets_or_matplotlib():
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           check=False)
     assert done.returncode == 0, done.stdout + done.stderr
+
+
+def test_a_mistyped_question_id_does_not_lock_the_form():
+    form = QuestionnaireForm("medication")
+    errors = form.fill(find_botle="yes")
+    assert "there is no such question" in errors["find_botle"]
+    assert 'did you mean: "find_bottle"' in errors["find_botle"]
+    assert form.submit() is None  # the typo is not silently dropped
+    assert form.fill(find_bottle="yes") == {}
+    result = form.submit()
+    assert result is not None and result.answers["find_bottle"] == "yes"
+
+
+def test_answers_that_clash_are_an_error_of_the_question_not_a_crash():
+    form = QuestionnaireForm("medication")
+    form.widget  # noqa: B018 -- build the widgets: the Submit button calls submit()
+    assert form.fill(not_taken="play calm music",
+                     instructions=["If the person is not found, play calm music."]) == {}
+    assert form.submit() is None and form.result is None
+    assert "already adds this step elsewhere" in form.errors["instructions"]
+    assert "already adds this step" in form._messages["instructions"].value
+    assert "instructions" in form._status.value
+    form.fill(instructions=[])
+    assert form.submit() is not None and form.errors == {}
+
+
+def test_revert_clears_errors_and_shows_the_reverted_answers(store):
+    form = QuestionnaireForm("medication", store=store)
+    form.widget  # noqa: B018
+    form.fill(find_bottle="yes")
+    assert form.submit() is not None
+    form.fill(find_bottle="maybe", not_taken="show my video")
+    assert form.submit() is None and form.failure is None and "find_bottle" in form.errors
+    form.fill(find_bottle="no")
+    assert form.submit() is None and "video_recorded" in form.failure
+    form.fill(find_bottle="yes", not_taken="nothing")
+    form.fill(find_bottle="maybe", not_taken="show my video")  # the widget keeps "yes"
+    assert form._widgets["find_bottle"].value == "yes"
+    form.revert(0)
+    assert form.errors == {} and form.failure is None and form.result is None
+    assert form._widgets["find_bottle"].value == "no"
+    assert form._widgets["not_taken"].value == "nothing"
+    assert form._messages["find_bottle"].value == ""
+    assert form.submit() is not None and form.version.number == 3

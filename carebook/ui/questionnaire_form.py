@@ -15,6 +15,7 @@ are built only when :attr:`widget` is first used.
 
 from __future__ import annotations
 
+import difflib
 import html
 from typing import Any
 
@@ -25,6 +26,7 @@ from carebook.knowledge.questionnaire import Question, load_questionnaire
 from carebook.knowledge.sentences import parse_sentence
 from carebook.knowledge.store import ProtocolStore, Version
 from carebook.knowledge.vocabulary import load_vocabulary
+from carebook.pddl import PddlError
 from carebook.planner import PlannerOptions
 
 
@@ -68,12 +70,17 @@ class QuestionnaireForm:
         """Give answers (by question id); each is checked at once.
 
         Returns the messages of the answers that are not accepted (also in
-        :attr:`errors` and under the questions).
+        :attr:`errors` and under the questions).  A mistyped question id is kept in
+        :attr:`errors` (so :meth:`submit` waits) until the next call of :meth:`fill`.
         """
+        ids = self.questionnaire.ids
+        for stale in [key for key in self.errors if key not in ids]:
+            del self.errors[stale]  # a mistyped id is told once, by the fill that gave it
         for key, value in {**(answers or {}), **more}.items():
-            if key not in self.questionnaire.ids:
+            if key not in ids:
+                close = difflib.get_close_matches(str(key), ids, n=1)
                 self.errors[key] = str(AnswerError(key, "there is no such question", None,
-                                                   self.questionnaire.ids))
+                                                   ids, close[0] if close else None))
                 continue
             self.answers[key] = value
             self._check(self.questionnaire.question(key))
@@ -94,10 +101,14 @@ class QuestionnaireForm:
     def submit(self) -> Customisation | None:
         """Customise the protocol from the answers; returns the result or None.
 
-        With errors in the answers nothing is built; if the customised protocol has no
-        plan, :attr:`failure` holds the diagnosis.  Either way the store is unchanged.
+        With errors in the answers nothing is built.  Answers that are each fine but
+        cannot be used together are an error of the question that clashes (in
+        :attr:`errors`); a customised protocol that has no plan or cannot be merged puts
+        the reason in :attr:`failure`.  Either way the store is unchanged.
         """
         self.failure = None
+        self.result = None
+        self.errors.pop("(answers)", None)  # a clash found by the last submit
         for question in self.questionnaire.questions:
             self._check(question)
         if self.errors:
@@ -108,7 +119,14 @@ class QuestionnaireForm:
             require(self.role, "change")
         try:
             result = customise(self.protocol, self.answers, options=self.options)
-        except PlanningFailed as failure:
+        except AnswerError as error:  # answers that clash with each other
+            key = error.question if error.question in self.questionnaire.ids else "(answers)"
+            self.errors[key] = str(error)
+            self._show_message(key)
+            self._show_status(f"The answer to '{key}' needs a change before the robot can "
+                              f"use it:\n{error}")
+            return None
+        except (PlanningFailed, PddlError) as failure:
             self.failure = str(failure)
             self._show_status(self.failure)
             return None
@@ -125,8 +143,12 @@ class QuestionnaireForm:
             raise AnswerError("(form)", "this form has no store to revert in")
         version = self.store.revert(self.protocol, number, self.role)
         self.answers = {**self.questionnaire.defaults(), **version.answers}
+        self.errors, self.result, self.failure = {}, None, None
         for key in self.answers:
             self._show_value(key)
+            self._show_message(key)
+        if self._output is not None:
+            self._output.clear_output()
         self.version = version
         self._show_status(f"Went back to version {number} (saved as version "
                           f"{version.number}).")
