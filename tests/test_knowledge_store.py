@@ -119,3 +119,15 @@ def test_a_failed_write_leaves_nothing(store, find_bottle, monkeypatch):
 
 def test_default_store_is_in_the_user_data_folder():
     assert default_store().name == "protocols" and "carebook" in str(default_store())
+
+
+def test_saved_changes_are_told_against_the_previous_version(store):
+    store.save(customise("medication", {"find_bottle": "yes"}), "write")
+    second = store.save(customise("medication", {"not_taken": "play calm music"}), "write")
+    assert second.changes == store.diff("medication", 1, 2).lines
+    assert second.changes == (
+        "New: if the medication is not taken, the robot plays calm music.",
+        "No longer: the robot looks for the medication bottle.",
+        "No longer: the robot shows the person where the medication bottle is.",
+        "No longer: the robot calls you: it cannot find the medication bottle.")
+    assert not any("does:" in line or "mediciness" in line for line in second.changes)

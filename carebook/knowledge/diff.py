@@ -2,11 +2,12 @@
 
 Seed 000, "Results" (Figures 6 and 7): "The green actions in the customized plan were
 added by the planner to fulfill the expectations of the caregivers".  A step of the new
-plan is *added* when its grounded action is not in the old plan; a step of the old plan
-is *gone* when no step of the new plan does the same thing (a sensor read again counts
-as the same sensor).  Each change is told in plain language ("New: if the person cannot
-find the bottle, the robot looks for the medication bottle."), using the caregiver's own
-words for the moment a new step joins the protocol.  Drawing the highlighted plan is
+plan is *added* when no step of the old plan does the same thing, and a step of the old
+plan is *gone* when no step of the new plan does (both ways a sensor read again counts as
+the same sensor, so the baseline's steps after a re-read are not new).  Each change is
+told in plain language ("New: if the person cannot find the bottle, the robot looks for
+the medication bottle."), using the caregiver's own words for the moment a new step
+joins the protocol.  Drawing the highlighted plan is
 :mod:`carebook.ui.plan_diff`'s job; this module only computes.
 """
 
@@ -80,7 +81,8 @@ def plan_diff(old: PlanGraph, new: PlanGraph, domain: Domain, wording: Wording,
         find the bottle"), used for the step where a customisation joins the plan.
     same
         Object -> object it stands for (a sensor read again -> the sensor), so that
-        doing the same thing on a re-read sensor is not counted as a step gone.
+        doing the same thing on a re-read sensor is counted neither as a new step nor as
+        a step gone.
     old_domain
         The domain of ``old``, for wording the steps gone (default ``domain``).
     """
@@ -90,12 +92,12 @@ def plan_diff(old: PlanGraph, new: PlanGraph, domain: Domain, wording: Wording,
     def canonical(action: str) -> str:
         return " ".join(same.get(word, word) for word in action.split(" "))
 
-    old_actions = {node.action for node in old.walk()}
+    # one comparison both ways: a step on a re-read sensor is the step on the sensor
+    old_canonical = {canonical(node.action) for node in old.walk()}
     new_nodes = list(new.walk())
-    added = [node.id for node in new_nodes if node.action not in old_actions]
+    added = [node.id for node in new_nodes if canonical(node.action) not in old_canonical]
     new_canonical = {canonical(node.action) for node in new_nodes}
-    gone = [node.action for node in old.walk() if canonical(node.action) not in new_canonical
-            and node.action not in {n.action for n in new_nodes}]
+    gone = [node.action for node in old.walk() if canonical(node.action) not in new_canonical]
     parents = _parents(new)
     lines = []
     for node_id in added:

@@ -185,8 +185,8 @@ class ProtocolStore:
         """Save a customisation as the next version (needs the *write* role)."""
         checked = require(role, "change")
         previous = self.current(result.protocol, checked)
-        lines = plan_diff(previous.graph(), result.graph, result.domain, result.wording,
-                          result.reasons, result.same).lines
+        lines = _lines(previous, _words(previous), result.graph, result.domain,
+                       (result.wording, result.reasons, result.same))
         return self._write(result.protocol, checked, result.answers, result.domain_text,
                            result.problem_text, result.graph.to_json(), lines, None)
 
@@ -298,19 +298,33 @@ def _plan_lines(old: Version, new: Version) -> tuple[str, ...]:
     (deterministic); if that no longer gives the stored domain (the vocabulary changed
     since), the steps are told from their PDDL names.
     """
-    words = [_words(old), _words(new)]
-    wording = Wording({**words[0][0].actions, **words[1][0].actions},
-                      {**words[0][0].observations, **words[1][0].observations},
-                      {**words[0][0].objects, **words[1][0].objects})
-    return plan_diff(old.graph(), new.graph(), _domain(new), wording, words[1][1],
-                     {**words[0][2], **words[1][2]}, _domain(old)).lines
+    return _lines(old, _words(old), new.graph(), _domain(new), _words(new))
+
+
+_Words = tuple[Wording, dict[str, str], dict[str, str]]
+
+
+def _lines(old: Version, old_words: _Words, graph: PlanGraph, domain: Domain,
+           words: _Words) -> tuple[str, ...]:
+    """Plan changes from stored version ``old`` to ``graph`` (of ``domain``).
+
+    ``old_words`` and ``words`` are the (wording, reasons, same) of the two sides: steps
+    are worded with both wordings, re-read sensors of either side count as their sensor
+    and the steps gone are worded in the old domain -- for saving, reverting and diffing
+    alike.
+    """
+    wording = Wording({**old_words[0].actions, **words[0].actions},
+                      {**old_words[0].observations, **words[0].observations},
+                      {**old_words[0].objects, **words[0].objects})
+    return plan_diff(old.graph(), graph, domain, wording, words[1],
+                     {**old_words[2], **words[2]}, _domain(old)).lines
 
 
 def _domain(version: Version) -> Domain:
     return parse_domain(version.domain_text, f"<{version.protocol} v{version.number}>")
 
 
-def _words(version: Version) -> tuple[Wording, dict[str, str], dict[str, str]]:
+def _words(version: Version) -> _Words:
     """(wording, reasons, same) of a version, from customising its answers again."""
     if version.number == 0 or not version.answers:
         return Wording.load(), {}, {}
