@@ -90,3 +90,30 @@ def test_every_rule_sentence_of_the_questionnaires_parses(protocol):
                 parse_sentence(sentence, vocabulary, question.id)
         for things in question.provides.values():
             assert all(t in vocabulary.things for t in things)
+
+
+@pytest.mark.parametrize("protocol", ["medication", "wandering"])
+def test_every_resource_the_robot_lacks_has_a_question_that_provides_it(protocol):
+    from carebook.knowledge.customise import baseline
+    from carebook.knowledge.wildcard import available
+
+    questionnaire = load_questionnaire(protocol)
+    problem = baseline(protocol)[1]
+    for thing in load_vocabulary(protocol).things.values():
+        if available(thing, problem, frozenset()):
+            continue  # not a resource, or the protocol already has it
+        hint_question = thing.resource.question
+        assert hint_question in questionnaire.ids, (thing.key, hint_question)
+        assert thing.key in questionnaire.question(hint_question).provides.get("yes", ())
+        assert f"'{hint_question}'" in thing.resource.hint
+
+
+def test_calling_the_doctor_needs_and_has_the_doctor_number_question():
+    from carebook.knowledge.customise import customise
+    from carebook.knowledge.errors import PlanningFailed
+
+    sentence = ["Call the doctor if the reminder fails."]
+    with pytest.raises(PlanningFailed, match="doctor_number"):
+        customise("medication", {"instructions": sentence})
+    result = customise("medication", {"instructions": sentence, "doctor_number": "yes"})
+    assert result.diff.lines == ("New: if the reminder fails, the robot calls the doctor.",)

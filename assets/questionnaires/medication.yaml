@@ -38,6 +38,13 @@ questions:
     default: "no"
     provides:
       "yes": [neighbour]
+  - id: doctor_number
+    kind: yes_no
+    text: "Have you given the robot the number of your relative's doctor or nurse?"
+    help: "Needed before an instruction can ask the robot to call the doctor."
+    default: "no"
+    provides:
+      "yes": [doctor]
   - id: not_taken
     kind: choice
     text: "If the medication is still not taken after the reminder, what should the robot try before calling you?"

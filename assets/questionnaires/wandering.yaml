@@ -22,6 +22,13 @@ questions:
     default: "no"
     provides:
       "yes": [neighbour]
+  - id: doctor_number
+    kind: yes_no
+    text: "Have you given the robot the number of your relative's doctor or nurse?"
+    help: "Needed before an instruction can ask the robot to call the doctor."
+    default: "no"
+    provides:
+      "yes": [doctor]
   - id: after_request
     kind: choice
     text: "If your relative does not listen to the robot's request, what should it try before your video?"
