@@ -97,3 +97,35 @@ def test_adversarial_text_is_refused(medication, text):
     assert caught.value.question == "instructions"
     assert "accepted forms" in str(caught.value)
     assert "\x00" not in str(caught.value) and "\t" not in str(caught.value)
+
+
+@pytest.mark.parametrize(("sentence", "better"), [
+    ("Call the caregiver only if the caregiver is not reachable.",
+     "Call the police only if the caregiver is not reachable."),
+    ("If the caregiver is not reachable, call me.",
+     "If the caregiver is not reachable, call the police."),
+    ("Text me only if the caregiver cannot be reached.",
+     "Text the police only if the caregiver cannot be reached."),
+])
+def test_contacting_the_unreachable_contact_again_is_refused(wandering, sentence, better):
+    with pytest.raises(AnswerError) as caught:
+        parse_sentence(sentence, wandering)
+    error = caught.value
+    assert "again just when the caregiver cannot be reached" in error.problem
+    assert "the police" in error.problem and error.suggestion == better
+    parse_sentence(better, wandering)  # the suggestion is accepted
+
+
+def test_the_suggestion_replaces_the_target_not_the_same_words_in_the_condition(medication):
+    with pytest.raises(AnswerError) as caught:
+        parse_sentence("If the person cannot find the pills, turn on the pills.", medication)
+    assert caught.value.suggestion == "If the person cannot find the pills, turn on the light."
+
+
+def test_only_if_is_refused_for_a_moment_of_the_protocol(wandering):
+    with pytest.raises(AnswerError) as caught:
+        parse_sentence("Call the police only if the video fails.", wandering)
+    error = caught.value
+    assert "'only if' is for someone the robot cannot reach" in error.problem
+    assert error.suggestion == "If the video fails, call the police."
+    assert parse_sentence(error.suggestion, wandering).form == "if"

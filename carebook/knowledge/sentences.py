@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import difflib
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 
@@ -27,7 +27,8 @@ from lark import Lark, Token, Tree
 from lark.exceptions import LarkError, UnexpectedInput
 
 from carebook.knowledge.errors import AnswerError
-from carebook.knowledge.vocabulary import Vocabulary, VocabularyError
+from carebook.knowledge.grammar import generated
+from carebook.knowledge.vocabulary import Vocabulary
 
 MAX_LENGTH = 200  # [characters] longest sentence accepted
 ALLOWED = re.compile(r"[A-Za-z ,.']*\Z")
@@ -60,6 +61,8 @@ class Instruction:
         the bottle"), for plain-language explanations.
     question
         The question the sentence answers.
+    target_span
+        Where the target's phrase is in ``sentence`` (start, end), for suggestions.
     """
 
     sentence: str
@@ -72,6 +75,7 @@ class Instruction:
     step: str | None = None
     said: str = ""
     question: str = "instructions"
+    target_span: tuple[int, int] | None = field(default=None, compare=False)
 
 
 def normalise(text: str) -> str:
@@ -79,64 +83,12 @@ def normalise(text: str) -> str:
     return " ".join(text.replace("\u2019", "'").split(" ")).strip()
 
 
-def _regex(phrase: str) -> str:
-    return "/" + re.escape(phrase).replace("\\ ", " ") + "(?![a-z'])/i"
-
-
-@dataclass
-class _Words:
-    """The generated part of the grammar: terminal name -> (category, key, phrase)."""
-
-    terminals: dict[str, tuple[str, str, str]]
-    text: str
-
-
-def _generated(vocabulary: Vocabulary) -> _Words:
-    terminals: dict[str, tuple[str, str, str]] = {}
-    rules: dict[str, list[str]] = {"verb": [], "target": [], "contact": [], "cond": [],
-                                   "state": [], "step": []}
-    seen: dict[tuple[str, str], str] = {}
-
-    def add(category: str, prefix: str, key: str, phrase: str, *rule_names: str) -> None:
-        owner = seen.setdefault((prefix, phrase), key)
-        if owner != key:
-            raise VocabularyError(f"phrase {phrase!r} means both '{owner}' and '{key}'")
-        name = f"{prefix}_{len(terminals)}"
-        terminals[name] = (category, key, phrase)
-        for rule in rule_names:
-            rules[rule].append(name)
-
-    for verb in vocabulary.verbs.values():
-        if not verb.internal:
-            for phrase in verb.says:
-                add("verb", "VERB", verb.key, phrase, "verb")
-    for thing in vocabulary.things.values():
-        prefix = "CONTACT" if thing.kind == "contact" else "THING"
-        for phrase in thing.says:
-            add(thing.kind, prefix, thing.key, phrase,
-                *(("target", "contact") if thing.kind == "contact" else ("target",)))
-    for condition in vocabulary.conditions.values():
-        for phrase in condition.says:
-            add("condition", "COND", condition.key, phrase, "cond")
-    for state in vocabulary.states.values():
-        for phrase in state.says:
-            add("state", "STATE", state.key, phrase, "state")
-    for step in vocabulary.steps.values():
-        for phrase in step.says:
-            add("step", "STEP", step.key, phrase, "step")
-    lines = [f"{rule}: {' | '.join(names)}" for rule, names in rules.items() if names]
-    lines += [f"{rule}: COND_NONE" for rule, names in rules.items() if not names]
-    lines.append('COND_NONE: "\\x00"')
-    lines += [f"{name}: {_regex(phrase)}" for name, (_, _, phrase) in terminals.items()]
-    return _Words(terminals, "\n".join(lines) + "\n")
-
-
 class SentenceParser:
     """The controlled-sentence parser of one protocol's vocabulary."""
 
     def __init__(self, vocabulary: Vocabulary) -> None:
         self.vocabulary = vocabulary
-        self.words = _generated(vocabulary)
+        self.words = generated(vocabulary)
         grammar = _GRAMMAR.read_text(encoding="utf-8") + "\n" + self.words.text
         self.lark = Lark(grammar, parser="lalr", lexer="contextual", start="start")
 
@@ -222,9 +174,11 @@ class SentenceParser:
         # the action's target comes first in an action-first form, after the condition
         # contact in "If <contact> is not reachable, <action>"
         action_tree = next(form_tree.find_data("action"))
-        target = next(self.words.terminals[t.type][1]
-                      for t in action_tree.scan_values(lambda t: isinstance(t, Token))
-                      if self.words.terminals.get(t.type, ("",))[0] in ("thing", "contact"))
+        target_token = next(t for t in action_tree.scan_values(lambda t: isinstance(t, Token))
+                            if self.words.terminals.get(t.type, ("",))[0] in ("thing",
+                                                                             "contact"))
+        target = self.words.terminals[target_token.type][1]
+        span = (target_token.start_pos, target_token.end_pos)
         condition = found.get("condition", [(None, "")])[0]
         step = found.get("step", [(None, "")])[0]
         state = found.get("state", [(None, "")])[0]
@@ -237,7 +191,8 @@ class SentenceParser:
             contact = self.words.terminals[contact_token.type][1]
             said = f"{self.words.terminals[contact_token.type][2]} {state[1]}"
         return Instruction(sentence, form, verb, target, condition[0], contact, state[0],
-                           step[0], said, question)
+                           step[0], said, question,
+                           span if None not in span else None)
 
     def _check(self, ins: Instruction) -> tuple[str | None, str | None]:
         """(what makes no sense, a better sentence) -- (None, None) when all is well."""
@@ -245,12 +200,22 @@ class SentenceParser:
         verb, thing = v.verbs[ins.verb], v.things[ins.target]
         if thing.type not in verb.takes:
             can = [t.phrase for t in v.things.values() if t.type in verb.takes]
-            said = next(p for p in thing.says if p in ins.sentence.lower())
-            start = ins.sentence.lower().find(said)
-            better = (_tidy(ins.sentence[:start] + can[0] + ins.sentence[start + len(said):])
-                      if can and start >= 0 else None)
             return (f"the robot cannot {verb.says[0]} {thing.phrase}; it can "
-                    f"{verb.says[0]} {', '.join(can)}", better)
+                    f"{verb.says[0]} {', '.join(can)}", _retarget(ins, can))
+        if ins.form == "only_if" and ins.state is None:
+            action = re.split(r" only if ", ins.sentence, maxsplit=1, flags=re.I)[0]
+            return ("'only if' is for someone the robot cannot reach (\"... only if the "
+                    "caregiver is not reachable\"); to add a step when "
+                    f"{ins.said}, write \"If {ins.said}, ...\"",
+                    _tidy(f"If {ins.said}, {_lower(action)}"))
+        if ins.contact is not None and ins.contact == ins.target:
+            who = v.things[ins.contact].phrase
+            others = [t.phrase for t in v.things.values()
+                      if t.type in verb.takes and t.key != ins.contact]
+            return (f"the robot would {verb.says[0]} {who} again just when {who} cannot be "
+                    f"reached, instead of getting help; name someone else to "
+                    f"{verb.says[0]}" + (f": {', '.join(others)}" if others else ""),
+                    _retarget(ins, others))
         if ins.contact is not None and ins.contact not in v.calls:
             callable_ = [v.things[c].phrase for c in v.calls]
             detail = (f"it only calls {', '.join(callable_)}" if callable_
@@ -341,6 +306,18 @@ class SentenceParser:
                 out += [f"{a[:1].upper()}{a[1:]} only if {v.things[contact].phrase} "
                         f"{state.says[0]}." for a in actions]
         return [e.lower() for e in out]
+
+
+def _retarget(ins: Instruction, phrases: list[str]) -> str | None:
+    """The sentence with its target replaced by the first of ``phrases`` (in place)."""
+    if not phrases or ins.target_span is None:
+        return None
+    start, end = ins.target_span
+    return _tidy(ins.sentence[:start] + phrases[0] + ins.sentence[end:])
+
+
+def _lower(text: str) -> str:
+    return text[:1].lower() + text[1:]
 
 
 def _span(rest: str, words: list[str]) -> int:
