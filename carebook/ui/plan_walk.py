@@ -58,8 +58,22 @@ class PlanWalk:
                                     self.picture])
         self.show(0)
 
+    def _checked(self, index: object) -> int:
+        last = len(self.execution.steps) - 1
+        if isinstance(index, bool) or not isinstance(index, int) or not 0 <= index <= last:
+            raise ValueError(f"step {index!r} does not exist: this run has steps 0 to "
+                             f"{last} (0-based)")
+        return index
+
     def describe(self, index: int) -> str:
-        """The step in plain language: what the robot does and, if it checks, what it sees."""
+        """The step in plain language: what the robot does and, if it checks, what it sees.
+
+        Raises
+        ------
+        ValueError
+            If ``index`` is not a step of the run (0 to the number of steps - 1).
+        """
+        index = self._checked(index)
         step = self.execution.steps[index]
         node = self.graph.nodes[step.node]
         text = self.wording.action(node, self.domain)
@@ -71,7 +85,17 @@ class PlanWalk:
         return f"{index + 1}. {text}"
 
     def show(self, index: int) -> None:
-        """Draw the plan at step ``index`` (0-based) and update the caption."""
+        """Draw the plan at step ``index`` (0-based), update the caption, move the slider.
+
+        Raises
+        ------
+        ValueError
+            If ``index`` is not a step of the run (0 to the number of steps - 1).
+        """
+        index = self._checked(index)
+        if self.slider.value != index:
+            self.slider.value = index  # the slider's observer draws the step
+            return
         steps = self.execution.steps
         self.caption.value = f"<b>{self.describe(index)}</b>"
         fig = draw_plan(self.graph, current=steps[index].node,
