@@ -79,9 +79,32 @@ def test_the_same_sentence_twice_counts_once():
     assert twice.domain == once.domain and twice.graph.same_plan(once.graph)
 
 
-def test_two_steps_at_one_moment_are_refused():
-    with pytest.raises(AnswerError, match="one step per moment"):
-        customise("medication", {"find_bottle": "yes", "not_taken": "play calm music"})
+@pytest.mark.parametrize(("choice", "schema"), [
+    ("play calm music", "play_music"), ("bring a glass of water", "bring_water"),
+    ("show my video", "play_caregiver_video")])
+def test_looking_for_the_bottle_then_another_try_compose(choice, schema):
+    # both answer "the medication is not taken": the search rechecks the sensor, and the
+    # second try happens only if the medication is still not taken
+    result = customise("medication", {"find_bottle": "yes", "not_taken": choice,
+                                      "video_recorded": "yes"})
+    assert validate(result.graph, result.domain, result.problem)
+    added = [result.graph.nodes[i].schema for i in result.diff.added]
+    assert added[0] == "find_bottle_success" and added[-1] == schema
+    # the second try comes when the re-read after showing the bottle says "not taken"
+    recheck = next(n for n in result.graph.walk()
+                   if n.observe == "is_on mediciness_after_find_bottle")
+    assert result.graph.nodes[recheck.false].schema == schema
+    # ... and the caregiver is still called if nothing helped
+    assert result.graph.nodes[recheck.true].schema == "confirm_safe"
+    assert any(n.schema == "call_caregiver" for n in result.graph.walk())
+
+
+def test_two_steps_at_a_moment_without_a_recheck_are_refused_saying_why():
+    with pytest.raises(AnswerError, match="does not check again") as caught:
+        customise("medication", {"person_not_found": "a family member", "instructions": [
+            "If the person is not found, turn on the light."]})
+    assert "from 'person_not_found'" in str(caught.value)
+    assert "Before <step>" in str(caught.value)
 
 
 def test_missing_video_is_diagnosed_with_what_to_add():

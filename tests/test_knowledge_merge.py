@@ -9,8 +9,9 @@ import pytest
 from carebook import pddl_path
 from carebook.knowledge.merge import merge_domains
 from carebook.knowledge.sentences import parse_sentence
+from carebook.knowledge.template import PLACEHOLDERS, fill_template
 from carebook.knowledge.vocabulary import load_vocabulary
-from carebook.knowledge.wildcard import PLACEHOLDERS, build_plugin, fill_template
+from carebook.knowledge.wildcard import build_plugin
 from carebook.pddl import PddlError, parse_domain
 
 

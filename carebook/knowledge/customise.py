@@ -24,7 +24,7 @@ from carebook.knowledge.merge import MergeReport, merge_domains, regenerate_prob
 from carebook.knowledge.questionnaire import load_questionnaire
 from carebook.knowledge.sentences import Instruction
 from carebook.knowledge.vocabulary import load_vocabulary
-from carebook.knowledge.wildcard import PlugIn, build_plugin
+from carebook.knowledge.wildcard import PlugIn, build_plugin, rechecks
 from carebook.pddl import (
     Domain,
     Problem,
@@ -172,8 +172,15 @@ def customise(protocol: str, answers: Mapping[str, Any] | None = None, *,
     instructions, provided = questionnaire.interpret(complete)
     base_domain, base_problem = baseline(protocol)
     words = _customisation_words()
-    plugins = tuple(build_plugin(ins, vocabulary, base_domain, base_problem, provided, words)
-                    for ins in instructions)
+    built: list[PlugIn] = []
+    latest: dict[str, str] = {}  # condition -> the fresh reading of its last step
+    for ins in instructions:
+        after = latest.get(ins.condition) if ins.condition is not None else None
+        built.append(build_plugin(ins, vocabulary, base_domain, base_problem, provided,
+                                  words, after))
+        if ins.condition is not None and rechecks(ins, vocabulary) and built[-1].readings:
+            latest[ins.condition] = built[-1].readings[-1][0]
+    plugins = tuple(built)
     merged, report = base_domain, MergeReport()
     renamed = report.renamed
     name = f"{base_domain.name}_customised" if plugins else base_domain.name

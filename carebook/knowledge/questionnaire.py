@@ -23,7 +23,8 @@ import yaml
 
 from carebook.knowledge.errors import AnswerError
 from carebook.knowledge.sentences import Instruction, parse_sentence
-from carebook.knowledge.vocabulary import SLUG, VocabularyError, load_vocabulary
+from carebook.knowledge.vocabulary import SLUG, Vocabulary, VocabularyError, load_vocabulary
+from carebook.knowledge.wildcard import rechecks
 from carebook.resources import asset_path
 
 KINDS = ("yes_no", "choice", "open")
@@ -148,7 +149,7 @@ class Questionnaire:
             if any(_same(ins, other) for other in unique):
                 continue
             for other in unique:
-                _conflict(ins, other)
+                _conflict(ins, other, vocabulary)
             unique.append(ins)
         return unique, frozenset(provided)
 
@@ -158,16 +159,25 @@ def _same(a: Instruction, b: Instruction) -> bool:
         b.form, b.verb, b.target, b.condition, b.contact, b.state, b.step)
 
 
-def _conflict(ins: Instruction, other: Instruction) -> None:
-    """Two instructions carebook cannot both honour raise an AnswerError."""
+def _conflict(ins: Instruction, other: Instruction, vocabulary: Vocabulary) -> None:
+    """Two instructions carebook cannot both honour raise an AnswerError.
+
+    Two steps at one observed moment are tried one after the other (in question order)
+    when the first reads the sensor again, so the second happens only if the condition
+    still holds; otherwise carebook cannot order them and asks to keep one.
+    """
     if (ins.verb, ins.target) == (other.verb, other.target):
-        raise AnswerError(ins.question, f"'{other.sentence}' already adds this step elsewhere; "
-                          "a step can be added at one place only", ins.sentence)
+        raise AnswerError(ins.question, f"'{other.sentence}' (from '{other.question}') "
+                          "already adds this step elsewhere; a step can be added at one "
+                          "place only", ins.sentence)
     attach = (ins.condition, ins.contact)
-    if ins.step is None and attach == (other.condition, other.contact):
-        raise AnswerError(ins.question, f"'{other.sentence}' already adds a step at this "
-                          f"moment ({ins.said}); carebook adds one step per moment -- keep one",
-                          ins.sentence)
+    if ins.step is None and attach == (other.condition, other.contact) and not rechecks(
+            other, vocabulary):
+        raise AnswerError(ins.question, f"'{other.sentence}' (from '{other.question}') "
+                          f"already adds a step at this moment ({ins.said}) after which the "
+                          "robot does not check again, so no second step can follow it -- "
+                          "keep one, or attach this one to another moment (\"Before <step>, "
+                          "...\")", ins.sentence)
 
 
 def _question(entry: Any, source: str) -> Question:

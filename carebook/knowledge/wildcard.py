@@ -21,12 +21,12 @@ steps wait for it (applied by :mod:`carebook.knowledge.merge`).
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 
 from carebook.knowledge.formulas import atoms, extend
 from carebook.knowledge.sentences import Instruction
-from carebook.knowledge.vocabulary import SLUG, Thing, Vocabulary, VocabularyError
+from carebook.knowledge.template import fill_template
+from carebook.knowledge.vocabulary import Thing, Vocabulary, VocabularyError
 from carebook.pddl import (
     Atom,
     Domain,
@@ -43,31 +43,6 @@ from carebook.pddl import (
     write_domain,
 )
 from carebook.resources import pddl_path
-
-PLACEHOLDERS = ("ASOBJECT", "ASTYPE", "AFOBJECT", "AFTYPE", "ACTION", "OBJECT", "OTYPE",
-                "TYPES", "AS", "AF")
-_PLACEHOLDER = re.compile(r"(?<![A-Za-z0-9])(" + "|".join(PLACEHOLDERS) + r")(?![A-Za-z0-9])")
-
-
-def fill_template(text: str, values: dict[str, str]) -> str:
-    """Replace the upper-case placeholders of a template; comments are dropped.
-
-    Every value must be a slug (``TYPES``: slugs separated by spaces), so nothing but
-    names can enter the PDDL; a placeholder without a value is an error.
-    """
-    for key, value in values.items():
-        if key not in PLACEHOLDERS:
-            raise ValueError(f"unknown placeholder {key!r}")
-        if not all(SLUG.match(part) for part in value.split(" ")):
-            raise ValueError(f"placeholder {key}: {value!r} is not a slug")
-    body = "\n".join(line.split(";", 1)[0] for line in text.splitlines())
-
-    def replace(match: re.Match[str]) -> str:
-        if match.group(1) not in values:
-            raise ValueError(f"no value for placeholder {match.group(1)}")
-        return values[match.group(1)]
-
-    return _PLACEHOLDER.sub(replace, body)
 
 
 @dataclass(frozen=True)
@@ -175,8 +150,10 @@ class _Builder:
     """Wires one parsed template to its attachment point (see the module docstring)."""
 
     def __init__(self, ins: Instruction, vocabulary: Vocabulary, base: Domain,
-                 problem: Problem, provided: frozenset[str], wording: dict) -> None:
+                 problem: Problem, provided: frozenset[str], wording: dict,
+                 after: str | None = None) -> None:
         self.ins, self.v, self.base, self.problem = ins, vocabulary, base, problem
+        self.after = after
         self.provided = provided
         self.words = wording
         self.predicates: dict[str, PredicateDecl] = {}
@@ -298,6 +275,9 @@ class _Builder:
             return params, list(same_moment)
         fact = v.calls[str(ins.contact)] if ins.contact else v.conditions[
             str(ins.condition)].fact
+        if self.after is not None and ins.condition is not None:  # on the fresh reading
+            own = v.conditions[ins.condition].reading
+            fact = Atom(fact.predicate, tuple(self.after if a == own else a for a in fact.args))
         decl = self.declare(fact.predicate)
         if len(decl.params) != len(fact.args):
             raise VocabularyError(f"protocol data: fact {fact} does not match {decl.name}'s arity")
@@ -368,9 +348,25 @@ def _rename(atom: Atom, names: dict[str, str]) -> Atom:
     return Atom(atom.predicate, tuple(names.get(a, a) for a in atom.args))
 
 
+def rechecks(ins: Instruction, vocabulary: Vocabulary) -> bool:
+    """Whether the plug-in of ``ins`` reads its condition's sensor again on its one way
+    that does not end the protocol safely -- so another step at the same moment can
+    follow it, on the fresh reading (see ``after`` of :func:`build_plugin`)."""
+    if ins.condition is None or ins.state is not None or vocabulary.reading is None:
+        return False
+    if vocabulary.conditions[ins.condition].reading is None:
+        return False
+    parts = _parts(ins, vocabulary)
+    if not parts.sensing:
+        return parts.then == "recheck"
+    assert parts.after_success is not None and parts.after_fail is not None
+    thens = sorted((parts.after_success[2], parts.after_fail[2]))
+    return thens == ["recheck", "safe"]
+
+
 def build_plugin(instruction: Instruction, vocabulary: Vocabulary, baseline: Domain,
                  problem: Problem, provided: frozenset[str] = frozenset(),
-                 wording: dict | None = None) -> PlugIn:
+                 wording: dict | None = None, after: str | None = None) -> PlugIn:
     """Instantiate the wildcard template for one instruction.
 
     Parameters
@@ -385,6 +381,10 @@ def build_plugin(instruction: Instruction, vocabulary: Vocabulary, baseline: Dom
         Resources the caregiver has provided (thing keys).
     wording
         The ``customisation`` section of ``assets/language/en.yaml``.
+    after
+        For a second step at the same observed condition: the fresh reading made by
+        the step before it (:func:`rechecks`); this step then happens when that
+        reading shows the condition still holds, instead of on the first reading.
     """
     return _Builder(instruction, vocabulary, baseline, problem, provided,
-                    wording or {}).build()
+                    wording or {}, after).build()
