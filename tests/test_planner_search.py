@@ -8,7 +8,6 @@ import pytest
 
 from carebook.pddl import parse_domain, parse_problem
 from carebook.planner import PlanGraph, PlannerOptions, ground, plan, validate
-from carebook.planner.families import FAMILIES
 from carebook.planner.grounding import GroundingTimeoutError
 
 ROOMS_DOMAIN = """
@@ -174,12 +173,30 @@ def test_json_schema_and_round_trip(medication):
     assert validate(again, domain, problem)
 
 
+PAIRS_DOMAIN = """
+(define (domain pairs)
+  (:requirements :strips :typing)
+  (:types thing)
+  (:predicates (ready ?a - thing) (linked ?a ?b - thing))
+  (:action link :parameters (?a ?b - thing) :precondition (ready ?a) :effect (linked ?a ?b))
+  (:action rest :parameters (?a - thing) :precondition (ready ?a) :effect (not (ready ?a))))
+"""
+
+
+def pairs_instance(things: int):
+    """``link ?a ?b`` reads only a fluent: nothing prunes its ``things^2`` bindings."""
+    names = " ".join(f"t{i}" for i in range(things))
+    domain = parse_domain(PAIRS_DOMAIN)
+    return domain, parse_problem(f"(define (problem p) (:domain pairs) (:objects {names} - thing)"
+                                 " (:init (ready t0)) (:goal (linked t0 t1)))", domain=domain)
+
+
 def test_grounding_stops_at_its_deadline_and_plan_reports_a_timeout():
-    domain, problem = FAMILIES["escalation"].instance(100)  # 10,000 bindings of one schema
+    domain, problem = pairs_instance(100)  # 10,000 bindings of one schema
     with pytest.raises(GroundingTimeoutError):
         ground(domain, problem, deadline=time.perf_counter())
     assert len(ground(domain, problem, deadline=time.perf_counter() + 600).actions) == len(
-        ground(domain, problem).actions)
+        ground(domain, problem).actions) == 100 * 100 + 100
     graph = plan(domain, problem, PlannerOptions(time_limit=1e-9))
     assert graph.status == "timeout" and not graph.solved
     assert graph.reason == "gave up: time limit of 1e-09 s reached while grounding"

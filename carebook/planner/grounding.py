@@ -2,7 +2,9 @@
 
 Every action schema is instantiated over the typed objects; atoms whose truth never
 changes (their predicate is in no effect and they are not uncertain initially) are
-*static* and evaluated away, which prunes most groundings.  What remains is a
+*static* and evaluated away; static conjuncts of a precondition prune the bindings as
+they are made (:mod:`carebook.planner.binding`), so impossible groundings are never
+enumerated.  What remains is a
 :class:`GroundTask`: fluent atoms numbered ``0..n-1``, a world is an ``int`` bit mask of
 the true fluents, conditions are small compiled trees evaluated per world, and the
 initial belief is the list of worlds allowed by ``unknown``/``oneof``/``or``
@@ -31,6 +33,7 @@ from carebook.pddl import (
     Unknown,
     When,
 )
+from carebook.planner.binding import StaticFacts, effect_atoms, pruned_bindings
 
 #: A compiled condition: ("true",) ("false",) ("atom", i) ("not", c) ("and", cs) ("or", cs)
 Condition = tuple
@@ -153,12 +156,12 @@ class _Grounder:
     def __init__(self, domain: Domain, problem: Problem,
                  deadline: float | None = None) -> None:
         self.deadline = deadline
-        self._until_clock = CLOCK_EVERY
+        self._until_clock = 1  # the first binding looks at the clock, then every CLOCK_EVERY
         self.domain = domain
         self.problem = problem
         self.objects_of = domain.objects_by_type(problem.objects)
         self.effect_predicates = {
-            atom.predicate for action in domain.actions for atom in _effect_atoms(action.effect)
+            atom.predicate for action in domain.actions for atom in effect_atoms(action.effect)
         }
         self.known_true: set[str] = set()
         self.uncertain: set[str] = set()
@@ -178,6 +181,8 @@ class _Grounder:
                 continue  # closed world: a negated init fact is simply not true
         self.atom_index: dict[str, int] = {}
         self.atoms: list[str] = []
+        self.static_facts = StaticFacts.of(self.effect_predicates, self.known_true,
+                                           self.uncertain)
 
     # -- atoms ----------------------------------------------------------------------
     def is_fluent(self, key: str, predicate: str) -> bool:
@@ -194,10 +199,21 @@ class _Grounder:
         names = [p.name for p in params]
         pools = [self.objects_of.get(p.type, []) for p in params]
         for combo in itertools.product(*pools):
-            self._until_clock -= 1
-            if not self._until_clock:
-                self._look_at_clock()
+            self._tick()
             yield dict(zip(names, combo, strict=True))
+
+    def schema_bindings(self, schema: Action) -> Iterator[dict[str, str]]:
+        """The bindings of ``schema`` its static precondition conjuncts allow."""
+        names = [p.name for p in schema.parameters]
+        if len(set(names)) != len(names):  # a repeated parameter: the plain product
+            return self.bindings(schema.parameters)
+        return pruned_bindings(schema.parameters, schema.precondition, self.objects_of,
+                               self.static_facts, self._tick)
+
+    def _tick(self) -> None:
+        self._until_clock -= 1
+        if not self._until_clock:
+            self._look_at_clock()
 
     def _look_at_clock(self) -> None:
         self._until_clock = CLOCK_EVERY
@@ -281,8 +297,8 @@ def ground(domain: Domain, problem: Problem, deadline: float | None = None) -> G
         Parsed PDDL (see :mod:`carebook.pddl`).
     deadline
         A :func:`time.perf_counter` value; past it grounding stops (the clock is read
-        every :data:`CLOCK_EVERY` bindings, so it overshoots by milliseconds at most).
-        ``None``: no limit.
+        at the first and then every :data:`CLOCK_EVERY` (partial) bindings, so it
+        overshoots by milliseconds at most).  ``None``: no limit.
 
     Returns
     -------
@@ -297,7 +313,7 @@ def ground(domain: Domain, problem: Problem, deadline: float | None = None) -> G
     g = _Grounder(domain, problem, deadline)
     actions = []
     for schema in domain.actions:
-        for binding in g.bindings(schema.parameters):
+        for binding in g.schema_bindings(schema):
             grounded = g.action(schema, binding)
             if grounded is not None:
                 actions.append(grounded)
@@ -362,20 +378,3 @@ def _formula_atoms(formula: Formula | None) -> Iterator[Atom]:
     elif isinstance(formula, And | Or | OneOf):
         for part in formula.parts:
             yield from _formula_atoms(part)
-
-
-def _effect_atoms(formula: Formula | None) -> Iterator[Atom]:
-    """Atoms an effect may change (not those only read in ``when`` conditions)."""
-    if formula is None:
-        return
-    if isinstance(formula, Atom):
-        yield formula
-    elif isinstance(formula, Not):
-        yield from _effect_atoms(formula.arg)
-    elif isinstance(formula, Forall):
-        yield from _effect_atoms(formula.body)
-    elif isinstance(formula, When):
-        yield from _effect_atoms(formula.effect)
-    elif isinstance(formula, And):
-        for part in formula.parts:
-            yield from _effect_atoms(part)
