@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import carebook
-from carebook.home import ARM_CHAIN, FINGERTIPS, Home, robot_geometry
+from carebook.home import ARM_CHAIN, FINGERTIPS, Home, HomeOptions, RobotOptions, robot_geometry
 from carebook.home.bullet import pb
 
 URDF = carebook.asset_path("robots", "care_robot.urdf")
@@ -141,3 +141,65 @@ def test_joints_travel_at_their_velocity_limits(home: Home) -> None:
     home.advance(2.0)
     assert robot.joint_positions(("turntable_joint",))["turntable_joint"] == pytest.approx(1.0)
     assert not robot.moving
+
+
+def _all_link_poses(robot) -> dict[str, np.ndarray]:
+    return {name: np.concatenate(robot.link_pose(name)) for name in robot.links}
+
+
+def test_setting_the_base_pose_it_has_moves_no_link(home: Home) -> None:
+    """pybullet places a base by its centre of mass (0.18 m up in the URDF): re-setting
+    the pose the robot reports must not sink it through the floor."""
+    robot = home.robot
+    before = _all_link_poses(robot)
+    robot.set_base_pose(*robot.base_pose())
+    after = _all_link_poses(robot)
+    for name in before:
+        assert after[name] == pytest.approx(before[name], abs=1e-6), name
+    assert robot.link_pose("base_link")[0] == pytest.approx([*robot.base_pose()[:2], 0.0])
+    lowest = pb.getAABB(robot.body, robot.links["left_wheel"], physicsClientId=home.client)[0][2]
+    assert lowest == pytest.approx(0.0, abs=0.01)  # the wheels stand on the floor
+
+
+def test_laser_and_camera_are_at_their_urdf_heights(home: Home) -> None:
+    robot = home.robot
+    robot.set_base_pose(1.5, 2.0, 0.7)
+    robot.drive(0.3, 0.2)
+    home.step()
+    robot.stop()
+    assert robot.link_pose("laser_link")[0][2] == pytest.approx(0.25, abs=1e-6)
+    assert robot.link_pose("rgbd_camera_link")[0][2] == pytest.approx(1.75, abs=1e-6)
+
+
+def test_pybullet_and_pinocchio_agree_on_the_link_frames(home: Home) -> None:
+    pin = pytest.importorskip("pinocchio")
+    model = pin.buildModelFromUrdf(str(URDF))
+    data = model.createData()
+    robot = home.robot
+    x, y, yaw = 1.2, 2.3, 0.8
+    robot.set_base_pose(x, y, yaw)
+    q_named = {"elevation_joint": 0.3, "turntable_joint": -0.6, "arm_joint_2": 0.5,
+               "head_tilt_joint": 0.4}
+    robot.set_joint_positions(q_named)
+    q = pin.neutral(model)
+    for name, value in q_named.items():
+        q[model.joints[model.getJointId(name)].idx_q] = value
+    pin.framesForwardKinematics(model, data, q)
+    base = pin.SE3(pin.utils.rpyToMatrix(0.0, 0.0, yaw), np.array([x, y, 0.0]))
+    for link in ("base_link", "laser_link", "rgbd_camera_link", "hand", *FINGERTIPS):
+        expected = (base * data.oMf[model.getFrameId(link)]).translation
+        assert robot.link_pose(link)[0] == pytest.approx(expected, abs=1e-5), link
+
+
+def test_dynamic_joints_stop_moving_when_they_arrive() -> None:
+    options = HomeOptions(dt=1 / 240, robot=RobotOptions(dynamic_joints=True))
+    with Home("default", seed=0, script="quiet_evening", options=options) as home:
+        robot = home.robot
+        robot.set_joint_positions({"turntable_joint": 0.5, "elevation_joint": 0.3},
+                                  teleport=False)
+        assert robot.moving
+        home.advance(3.0)
+        assert not robot.moving  # so advance may jump ahead again
+        q = robot.joint_positions(("turntable_joint", "elevation_joint"))
+        assert q["turntable_joint"] == pytest.approx(0.5, abs=1e-2)
+        assert q["elevation_joint"] == pytest.approx(0.3, abs=1e-2)

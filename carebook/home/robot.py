@@ -30,6 +30,7 @@ from carebook.resources import asset_path
 #: The 8-DoF chain from base to hand (seed 001 §2.2): elevation + turntable + 6-DoF arm.
 ARM_CHAIN = ("elevation_joint", "turntable_joint", *(f"arm_joint_{i}" for i in range(1, 7)))
 FINGERTIPS = ("finger_a_tip", "finger_b_tip", "finger_c_tip")
+JOINT_TOLERANCE = 1e-3  # [rad or m] a dynamic joint this close to its target has arrived
 
 
 @dataclass(frozen=True)
@@ -96,6 +97,11 @@ class Robot:
         self.body = pb.loadURDF(str(path), [x, y, 0.0], pb.getQuaternionFromEuler([0, 0, yaw]),
                                 useFixedBase=True, physicsClientId=c,
                                 flags=pb.URDF_USE_INERTIA_FROM_FILE)
+        # pybullet places and reports a base by its inertial (centre-of-mass) frame; the
+        # URDF's base_link frame is this transform away from it (0.18 m below).
+        inertial = pb.getDynamicsInfo(self.body, -1, physicsClientId=c)[3:5]
+        self._inertial = (tuple(inertial[0]), tuple(inertial[1]))
+        self._inertial_inv = pb.invertTransform(*self._inertial)
         self.joints: dict[str, int] = {}
         self.links: dict[str, int] = {"base_link": -1}
         self.limits: dict[str, tuple[float, float]] = {}
@@ -135,11 +141,16 @@ class Robot:
         return (float(self._pose[0]), float(self._pose[1]), float(self._pose[2]))
 
     def set_base_pose(self, x: float, y: float, yaw: float) -> None:
-        """Teleport the base (navigation skills check collisions themselves)."""
+        """Teleport the base frame to ``(x, y)`` on the floor, heading ``yaw``.
+
+        The base frame (the URDF's ``base_link``, between the wheels on the floor) is
+        placed, not pybullet's centre of mass, so the links stay at their URDF heights.
+        Navigation skills check collisions themselves.
+        """
         self._pose[:] = (x, y, math.atan2(math.sin(yaw), math.cos(yaw)))
-        pb.resetBasePositionAndOrientation(self.body, [x, y, 0.0],
-                                           pb.getQuaternionFromEuler([0, 0, yaw]),
-                                           physicsClientId=self.client)
+        com = pb.multiplyTransforms([x, y, 0.0], pb.getQuaternionFromEuler([0, 0, yaw]),
+                                    *self._inertial)
+        pb.resetBasePositionAndOrientation(self.body, *com, physicsClientId=self.client)
 
     def drive(self, v: float, omega: float) -> None:
         """Command base velocities, clipped to the options' limits (kept until changed)."""
@@ -209,9 +220,24 @@ class Robot:
         self._hold()
 
     def after_physics(self) -> None:
-        """Undo what a physics step did to kinematic joints (called by :class:`Home`)."""
+        """Undo what a physics step did to kinematic joints, or see which dynamic joints
+        have arrived (called by :class:`Home` after each physics step).
+
+        A dynamic joint has arrived when it is within :data:`JOINT_TOLERANCE` of its
+        target, or has stopped short of it (held by gravity or an obstacle).
+        """
         if not self.options.dynamic_joints:
             self._apply_kinematic()
+            return
+        pending = [n for n, goal in self._targets.items() if self._q[n] != goal]
+        if not pending:
+            return
+        states = pb.getJointStates(self.body, [self.joints[n] for n in pending],
+                                   physicsClientId=self.client)
+        for name, (q, speed, *_) in zip(pending, states, strict=True):
+            arrived = abs(q - self._targets[name]) <= JOINT_TOLERANCE
+            stalled = abs(speed) < 1e-3 and abs(q - self._q[name]) < 1e-6
+            self._q[name] = self._targets[name] if arrived or stalled else q
 
     def _apply_kinematic(self) -> None:
         c = self.client
@@ -226,10 +252,14 @@ class Robot:
             physicsClientId=self.client)
 
     def link_pose(self, link: str) -> tuple[np.ndarray, np.ndarray]:
-        """World position and quaternion ``(x, y, z, w)`` of a link frame."""
+        """World position and quaternion ``(x, y, z, w)`` of a link frame.
+
+        Frames are the URDF's (as pinocchio has them), not pybullet's inertial frames.
+        """
         index = self.links[link]
         if index == -1:
-            pos, quat = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
+            com = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
+            pos, quat = pb.multiplyTransforms(*com, *self._inertial_inv)
         else:
             state = pb.getLinkState(self.body, index, computeForwardKinematics=True,
                                     physicsClientId=self.client)
