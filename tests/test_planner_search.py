@@ -7,7 +7,9 @@ import time
 import pytest
 
 from carebook.pddl import parse_domain, parse_problem
-from carebook.planner import PlanGraph, PlannerOptions, ground, plan, validate
+from carebook.planner import PlanGraph, PlannerOptions, ground, plan, plan_task, validate
+from carebook.planner.belief import BeliefSpace, BeliefSpaceTimeoutError
+from carebook.planner.families import FAMILIES
 from carebook.planner.grounding import GroundingTimeoutError
 
 ROOMS_DOMAIN = """
@@ -201,3 +203,53 @@ def test_grounding_stops_at_its_deadline_and_plan_reports_a_timeout():
     assert graph.status == "timeout" and not graph.solved
     assert graph.reason == "gave up: time limit of 1e-09 s reached while grounding"
     assert plan(domain, problem).solved  # the same instance, given time
+
+
+class FakeClock:
+    """``perf_counter`` for a module: 0 on the first look, 10 on every later one."""
+
+    def __init__(self) -> None:
+        self.looks = 0
+
+    def perf_counter(self) -> float:
+        self.looks += 1
+        return 0.0 if self.looks == 1 else 10.0
+
+
+@pytest.mark.parametrize(("module", "build", "error"), [
+    ("carebook.planner.grounding", lambda task, d, p, when: ground(d, p, deadline=when),
+     GroundingTimeoutError),
+    ("carebook.planner.belief", lambda task, d, p, when: BeliefSpace(task, when),
+     BeliefSpaceTimeoutError),
+])
+def test_the_clock_is_read_first_and_then_every_clock_every_steps(module, build, error,
+                                                                   monkeypatch):
+    small = FAMILIES["escalation"].instance(5)
+    large = pairs_instance(100)  # 10,000 bindings; 10,100 actions visited several times
+    for (domain, problem), looks in ((small, 1), (large, None)):
+        task = ground(domain, problem)
+        clock = FakeClock()
+        monkeypatch.setattr(f"{module}.time", clock)
+        if looks:  # too few steps for a second look
+            build(task, domain, problem, 5.0)
+            assert clock.looks == looks
+        else:
+            with pytest.raises(error):
+                build(task, domain, problem, 5.0)
+            assert clock.looks == 2
+        monkeypatch.undo()
+
+
+def test_belief_space_stops_at_its_deadline_and_plan_task_reports_a_timeout():
+    domain, problem = FAMILIES["escalation"].instance(50)
+    task = ground(domain, problem)
+    with pytest.raises(BeliefSpaceTimeoutError):
+        BeliefSpace(task, deadline=time.perf_counter())
+    graph = plan_task(task, PlannerOptions(time_limit=1e-9))
+    assert graph.status == "timeout" and not graph.solved
+    assert graph.reason == ("gave up: time limit of 1e-09 s reached while building the "
+                            "belief space")
+    assert graph.stats["actions"] == len(task.actions)
+    late = BeliefSpace(task, deadline=time.perf_counter() + 600)
+    assert late.initial == BeliefSpace(task).initial
+    assert plan_task(task).solved  # the same task, given time

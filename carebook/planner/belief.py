@@ -28,21 +28,31 @@ is what keeps plan graphs linear where their trees are exponential.
 from __future__ import annotations
 
 import itertools
+import time
 from dataclasses import dataclass
 
 from carebook.planner.grounding import (
+    CLOCK_EVERY,
     Condition,
     GroundAction,
     GroundTask,
     holds,
 )
 from carebook.planner.masks import Components, atom_mask, atom_mask_all, bits, literal_masks
-from carebook.planner.worlds import initial_worlds_of
+from carebook.planner.worlds import initial_groups_of
 
 #: ``(known, groups)``: a bit mask and one frozenset of partial worlds per group
 Belief = tuple[int, tuple[frozenset[int], ...]]
 #: ``(condition, add mask, delete mask)``
 Effect = tuple[Condition, int, int]
+
+
+class BeliefSpaceTimeoutError(Exception):
+    """Building or re-projecting a :class:`BeliefSpace` passed its ``deadline``.
+
+    Like :class:`~carebook.planner.grounding.GroundingTimeoutError`: a planner status
+    (``"timeout"``), which :func:`carebook.planner.search.plan_task` reports.
+    """
 
 
 @dataclass(frozen=True)
@@ -59,10 +69,24 @@ class CompiledAction:
 
 
 class BeliefSpace:
-    """The factored belief states of one grounded task (see the module docstring)."""
+    """The factored belief states of one grounded task (see the module docstring).
 
-    def __init__(self, task: GroundTask) -> None:
+    Parameters
+    ----------
+    task
+        The grounded task.
+    deadline
+        A :func:`time.perf_counter` value: building the space, and each later relevance
+        fixpoint (:meth:`relevance`), stops past it with :class:`BeliefSpaceTimeoutError`.
+        The clock is read at the first and then every
+        :data:`~carebook.planner.grounding.CLOCK_EVERY` actions visited, as grounding
+        does.  ``None``: no limit.
+    """
+
+    def __init__(self, task: GroundTask, deadline: float | None = None) -> None:
         self.task = task
+        self.deadline = deadline
+        self._until_clock = 1  # the first step looks at the clock, then every CLOCK_EVERY
         actions = task.actions
         self.goal_mask = atom_mask(task.goal)
         self.goal_literals = literal_masks(task.goal)
@@ -72,6 +96,7 @@ class BeliefSpace:
         while changed:  # fluents that a condition on an uncertain fluent may change
             changed = False
             for action in actions:
+                self._tick()
                 for effect in action.effects:
                     touched = effect.add | effect.delete
                     if atom_mask(effect.condition) & uncertain and touched & ~uncertain:
@@ -83,6 +108,7 @@ class BeliefSpace:
         for mask in clauses:
             wide.union(mask)
         for action in actions:
+            self._tick()
             for effect in action.effects:
                 reads = atom_mask(effect.condition) & uncertain
                 if reads:
@@ -102,33 +128,15 @@ class BeliefSpace:
         for mask in clauses:
             narrow.union(mask)
         for action in actions:
+            self._tick()
             for effect in action.effects:
                 reads = atom_mask(effect.condition) & uncertain
                 touched = effect.add | effect.delete
                 if reads and touched & self.relevant:
                     narrow.union(reads | touched)
-        members = narrow.members(uncertain)
-        self.group_masks: list[int] = []  # tracked fluents of each group
-        self.contradictory = False
-        initial_groups: list[frozenset[int]] = []
-        for root in sorted(members, key=lambda r: members[r] & -members[r]):
-            full = members[root]
-            parts = [c for c, mask in zip(task.constraints, clauses, strict=True)
-                     if mask & full]
-            worlds = initial_worlds_of(task.base, bits(full & unknown_mask), parts)
-            tracked = full & self.relevant
-            if not tracked:
-                count = sum(1 for _ in itertools.islice(worlds, 1))
-                self.contradictory |= count == 0
-                continue
-            seen = [w & full for w in worlds]
-            self.contradictory |= not seen
-            self.group_masks.append(tracked)
-            initial_groups.append(frozenset(w & tracked for w in seen))
-        free = [(kind, parts) for (kind, parts), mask in
-                zip(task.constraints, clauses, strict=True) if not mask]
-        if free and next(initial_worlds_of(task.base, [], free), None) is None:
-            self.contradictory = True
+        self.group_masks, initial_groups, self.contradictory = initial_groups_of(
+            task.base, unknown_mask, task.constraints, clauses, narrow.members(uncertain),
+            self.relevant, self._tick)
         self.group_of = {a: g for g, mask in enumerate(self.group_masks) for a in bits(mask)}
         self.grouped = sum(self.group_masks)
         self.known_mask = self.relevant & ~self.grouped
@@ -156,6 +164,7 @@ class BeliefSpace:
         while changed:
             changed = False
             for index, action in enumerate(self.task.actions):
+                self._tick()
                 grown = tracked
                 hit = False
                 for effect in action.effects:
@@ -177,6 +186,13 @@ class BeliefSpace:
         self._relevance[reached] = result
         return result
 
+    def _tick(self) -> None:
+        self._until_clock -= 1
+        if not self._until_clock:
+            self._until_clock = CLOCK_EVERY
+            if self.deadline is not None and time.perf_counter() > self.deadline:
+                raise BeliefSpaceTimeoutError("building the belief space passed the deadline")
+
     def reached_for_good(self, and_mask: int, or_mask: int) -> int:
         """Goal literals that hold in every world and that no action can undo."""
         if self.goal_literals is None:
@@ -187,6 +203,7 @@ class BeliefSpace:
 
     # -- compiling -------------------------------------------------------------------
     def _compile(self, index: int, action: GroundAction) -> CompiledAction:
+        self._tick()
         known: list[Effect] = []
         by_group: dict[int, list[Effect]] = {}
         reads = atom_mask(action.precondition)
@@ -194,7 +211,9 @@ class BeliefSpace:
             add, delete = effect.add & self.known_mask, effect.delete & self.known_mask
             if add | delete:
                 known.append((effect.condition, add, delete))
-            for group, mask in enumerate(self.group_masks):
+            touched = (effect.add | effect.delete) & self.grouped
+            for group in sorted({self.group_of[a] for a in bits(touched)}):
+                mask = self.group_masks[group]
                 add, delete = effect.add & mask, effect.delete & mask
                 if add | delete:
                     by_group.setdefault(group, []).append((effect.condition, add, delete))

@@ -42,7 +42,7 @@ from dataclasses import dataclass
 from typing import TypeVar
 
 from carebook.pddl import Domain, Problem
-from carebook.planner.belief import Belief, BeliefSpace
+from carebook.planner.belief import Belief, BeliefSpace, BeliefSpaceTimeoutError
 from carebook.planner.graph import GOAL, PlanGraph, PlanNode
 from carebook.planner.grounding import GroundingTimeoutError, GroundTask, ground
 from carebook.planner.heuristic import INFINITY, RelaxedPlanHeuristic
@@ -298,7 +298,13 @@ def plan_task(task: GroundTask, options: PlannerOptions | None = None,
     options = options or PlannerOptions()
     started = time.perf_counter() if started is None else started
     deadline = started + options.time_limit
-    space = BeliefSpace(task)
+    try:
+        space = BeliefSpace(task, deadline)
+    except BeliefSpaceTimeoutError:
+        return PlanGraph("timeout", seconds=time.perf_counter() - started,
+                         reason=f"gave up: {_time_limit(options)} reached while building "
+                                "the belief space",
+                         stats={"actions": len(task.actions), "fluents": len(task.atoms)})
     search = _AndOrSearch(space, options, deadline)
     root = space.initial
 
@@ -322,6 +328,8 @@ def plan_task(task: GroundTask, options: PlannerOptions | None = None,
                           "possible world")
     except _LimitReachedError as limit:
         return finish("timeout", f"gave up: {limit}")
+    except BeliefSpaceTimeoutError:  # a relevance fixpoint ran past the deadline
+        return finish("timeout", f"gave up: {_time_limit(options)} reached")
     root_id, nodes = number_plan(task, root, search.is_goal, search.solved.__getitem__)
     return finish("solved", root_id=root_id, nodes=nodes)
 

@@ -2,15 +2,20 @@
 
 Used by :attr:`carebook.planner.grounding.GroundTask.initial_worlds` (all worlds at
 once) and by :class:`carebook.planner.belief.BeliefSpace` (one group of unknowns at a
-time).  Seed 000, Figure 3; Contingent-FF's initial-state semantics (Hoffmann & Brafman
-2005).
+time, :func:`initial_groups_of`).  Seed 000, Figure 3; Contingent-FF's initial-state
+semantics (Hoffmann & Brafman 2005).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+import itertools
+from collections.abc import Callable, Iterator
 
 from carebook.planner.grounding import Condition, condition_atoms
+from carebook.planner.masks import bits
+
+#: a ``oneof``/``or`` clause of ``:init``, compiled
+Clause = tuple[str, list[Condition]]
 
 
 def initial_worlds_of(
@@ -60,6 +65,61 @@ def initial_worlds_of(
                 yield from extend(position + 1, candidate, now)
 
     yield from extend(0, base, assigned_base)
+
+
+def initial_groups_of(base: int, unknown: int, constraints: list[Clause], clauses: list[int],
+                      members: dict[int, int], relevant: int, tick: Callable[[], None]
+                      ) -> tuple[list[int], list[frozenset[int]], bool]:
+    """The initial partial worlds of each group of correlated fluents.
+
+    Parameters
+    ----------
+    base, unknown
+        The fluents known true, and those unknown, initially (bit masks).
+    constraints, clauses
+        The ``oneof``/``or`` clauses and, for each, the uncertain fluents it reads
+        (a clause lies within one group, or reads none).
+    members
+        ``{root: the fluents of its group}`` (:meth:`~carebook.planner.masks.Components.members`).
+    relevant
+        The fluents tracked; a group with none is only checked for consistency.
+    tick
+        Called once per group (the caller's clock).
+
+    Returns
+    -------
+    tuple
+        ``(tracked fluents of each group, its initial partial worlds, contradictory)``,
+        groups in order of their lowest fluent; ``contradictory`` if some group, or the
+        clauses reading no uncertain fluent, allow no world at all.
+    """
+    root_of = {atom: root for root, mask in members.items() for atom in bits(mask)}
+    clauses_of: dict[int, list[Clause]] = {}
+    free: list[Clause] = []
+    for constraint, mask in zip(constraints, clauses, strict=True):
+        if not mask:
+            free.append(constraint)
+            continue
+        lowest = (mask & -mask).bit_length() - 1  # its group holds all its fluents
+        clauses_of.setdefault(root_of[lowest], []).append(constraint)
+    group_masks: list[int] = []
+    groups: list[frozenset[int]] = []
+    contradictory = False
+    for root in sorted(members, key=lambda r: members[r] & -members[r]):
+        tick()
+        full = members[root]
+        worlds = initial_worlds_of(base, bits(full & unknown), clauses_of.get(root, []))
+        tracked = full & relevant
+        if not tracked:
+            contradictory |= next(itertools.islice(worlds, 1), None) is None
+            continue
+        seen = [w & full for w in worlds]
+        contradictory |= not seen
+        group_masks.append(tracked)
+        groups.append(frozenset(w & tracked for w in seen))
+    if free and next(initial_worlds_of(base, [], free), None) is None:
+        contradictory = True
+    return group_masks, groups, contradictory
 
 
 def _plain_atoms(parts: list[Condition]) -> int | None:
