@@ -28,6 +28,7 @@ import sys
 import time
 
 from carebook.commands import arguments
+from carebook.errors import CarebookError
 from carebook.planner import PlannerOptions, plan, validate
 from carebook.planner.families import FAMILIES
 from carebook.resources import PROTOCOLS
@@ -36,10 +37,11 @@ PROFILE_NOTE = """\
 Measured with cProfile on this machine class (2 cores; ``--profile`` prints it again):
 
 * find-person 80 (one group of 80 worlds, 318 ground actions, 238 beliefs expanded,
-  ~0.15 s of planning): about a third is grounding (compiling the 6,400 ``move``
-  bindings' static preconditions), a third the ``h_add`` relaxation (one Dijkstra over
-  ~400 relaxed rules per new belief, ~0.2 ms each) and the rest successor generation
-  (two mask tests per relevant action) and the frozenset rebuilt by each ``move``.
+  ~0.1 s of planning): grounding is ~5 ms (``move``'s bindings are pruned by the static
+  ``adjacent`` facts as they are made, not 6,400 enumerated), about half the ``h_add``
+  relaxation (one Dijkstra over ~400 relaxed rules per new belief, ~0.2 ms each) and
+  the rest successor generation (two mask tests per relevant action) and the frozenset
+  rebuilt by each ``move``.
   Validation in all 80 worlds and the lark parse add ~0.05 s.
 * medications M (2M groups of 2 worlds, 6M actions; 6M beliefs expanded, but each has
   ~M useful actions, so ~2M^2 children are generated and evaluated): the time is
@@ -106,12 +108,26 @@ def solve(family: str, size: int, time_limit: float = 60.0) -> dict:
 
 
 def process_seconds(family: str, size: int, time_limit: float) -> float:
-    """Wall time of a fresh interpreter that imports carebook, plans and validates."""
+    """Wall time of a fresh interpreter that imports carebook, plans and validates.
+
+    Raises
+    ------
+    CarebookError
+        If the child fails: its exit status and the last line it wrote on stderr.
+    """
     code = ("from carebook.bench.planner import solve; "
             f"solve({family!r}, {size}, {time_limit})")
     started = time.perf_counter()
-    subprocess.run([sys.executable, "-c", code], check=True)
-    return time.perf_counter() - started
+    child = subprocess.run([sys.executable, "-c", code], stdout=subprocess.DEVNULL,
+                           stderr=subprocess.PIPE, text=True, errors="replace")
+    seconds = time.perf_counter() - started
+    if child.returncode != 0:
+        lines = [line for line in child.stderr.splitlines() if line.strip()]
+        raise CarebookError(
+            f"bench planner: the whole-process run of {family} {size} failed "
+            f"(exit status {child.returncode}): {lines[-1] if lines else 'no message'}"
+            " (--no-process skips it)")
+    return seconds
 
 
 def protocol_figures() -> list[dict]:
