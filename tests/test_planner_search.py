@@ -253,3 +253,22 @@ def test_belief_space_stops_at_its_deadline_and_plan_task_reports_a_timeout():
     late = BeliefSpace(task, deadline=time.perf_counter() + 600)
     assert late.initial == BeliefSpace(task).initial
     assert plan_task(task).solved  # the same task, given time
+
+
+def test_the_search_reads_the_clock_at_every_expansion(monkeypatch):
+    domain, problem = FAMILIES["medications"].instance(8)  # 48 expansions when solved
+    task = ground(domain, problem)
+
+    class Clock:  # plan_task's start and its check before the search, then past any limit
+        reads = 0
+
+        def perf_counter(self) -> float:
+            self.reads += 1
+            return time.perf_counter() + (0 if self.reads <= 3 else 1e9)
+
+    monkeypatch.setattr("carebook.planner.search.time", Clock())
+    graph = plan_task(task, PlannerOptions(time_limit=60))
+    assert graph.status == "timeout" and graph.reason == "gave up: time limit of 60 s reached"
+    assert graph.stats["expanded"] == 2
+    monkeypatch.undo()
+    assert plan_task(task).solved

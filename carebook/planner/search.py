@@ -106,7 +106,9 @@ class _AndOrSearch:
         if self.expanded > self.options.node_limit:
             raise _LimitReachedError(
                 f"node limit of {self.options.node_limit} belief states reached")
-        if self.expanded % 256 == 0 and time.perf_counter() > self.deadline:
+        # every expansion: one clock read (~0.1 us) is nothing next to an expansion, which
+        # takes ~0.1 ms on small tasks and tens of ms on escalation 3000
+        if time.perf_counter() > self.deadline:
             raise _LimitReachedError(f"{_time_limit(self.options)} reached")
 
     # -- weak plans --------------------------------------------------------------------
