@@ -4,7 +4,11 @@ from __future__ import annotations
 
 import pytest
 
-from carebook.home import Delay, Dropout, Home, Stuck, parse_time
+from carebook.home import Delay, Dropout, Home, Hub, Stuck, parse_time
+
+
+def _t(text: str) -> float:
+    return parse_time(text)
 
 
 def _walk_to_kitchen(home: Home) -> None:
@@ -88,3 +92,55 @@ def test_every_layout_sensor_is_on_the_hub() -> None:
             assert set(home.hub.sensor_ids) == {s.id for s in home.layout.sensors}
             kinds = {s.kind for s in home.layout.sensors}
             assert kinds == {"motion", "contact"}
+
+
+def test_a_stuck_sensor_shows_its_real_value_again_when_the_fault_ends() -> None:
+    with Home("default", seed=1, start="19:55", script="takes_medication_2000") as home:
+        home.hub.inject(Stuck("motion_medication", start=_t("19:56"), end=_t("20:30"),
+                              value="active"))
+        home.advance_to("21:00")
+        assert home.sensors["motion_medication"].value == "inactive"
+        assert home.hub.state("motion_medication") == "inactive"
+        events = home.hub.events_since(_t("19:55"), "motion_medication")
+        assert [(e.time, e.value) for e in events] == [(_t("19:56"), "active"),
+                                                        (_t("20:30"), "inactive")]
+
+
+def test_clearing_a_stuck_fault_brings_back_the_real_value() -> None:
+    with Home("default", seed=1, start="19:55", script="takes_medication_2000") as home:
+        home.hub.inject(Stuck("motion_medication", value="active"))
+        home.advance_to("20:30")
+        assert home.hub.state("motion_medication") == "active"
+        home.hub.clear_faults()
+        home.advance(1.0)
+        assert home.hub.state("motion_medication") == "inactive"
+        assert home.hub.events[-1].time == pytest.approx(_t("20:30"))
+
+
+def test_a_stuck_window_in_a_quiet_evening_is_stamped_at_its_start_and_end() -> None:
+    """The clock jumps over quiet hours; it must not jump over a fault's start or end."""
+    with Home("default", seed=1, start="19:00", script="quiet_evening") as home:
+        home.hub.inject(Stuck("front_door_contact", start=_t("19:30"), end=_t("19:40"),
+                              value="open"))
+        home.advance_to("21:00")
+        events = home.hub.events_since(0.0, "front_door_contact")
+        assert [(e.time, e.value) for e in events] == [(_t("19:30"), "open"),
+                                                        (_t("19:40"), "closed")]
+    with Home("default", seed=1, start="19:00", script="quiet_evening") as home:
+        home.hub.inject(Stuck("front_door_contact", start=_t("19:30"), value="open"))
+        home.advance_to("19:35")
+        assert home.hub.state("front_door_contact") == "open"
+        assert home.hub.events[-1].time == _t("19:30")
+
+
+def test_a_delay_that_ends_keeps_the_sensors_events_in_order() -> None:
+    hub = Hub()
+    hub.register("m", "motion", "inactive")
+    hub.inject(Delay("m", start=0.0, end=5.0, seconds=30.0))
+    hub.report(1.0, "m", "active")  # delayed to 31 s
+    hub.report(10.0, "m", "inactive")  # after the delay: must not overtake it
+    for t in range(60):
+        hub.deliver(float(t))
+    assert hub.state("m") == "inactive"
+    assert [e.value for e in hub.events] == ["active", "inactive"]
+    assert [e.time for e in hub.events] == [1.0, 10.0]

@@ -152,6 +152,11 @@ class Stuck(Fault):
 class Hub:
     """The smart hub and local server: event log, latest states, subscribers, faults.
 
+    Each sensor's events reach the hub in the order they happened, also while a
+    :class:`Delay` holds them back.  A :class:`Stuck` sensor shows its value from the
+    fault's start (or its injection, if later) and its real value again from the
+    fault's end or :meth:`clear_faults`; both changes are stamped with those times.
+
     Parameters
     ----------
     seed
@@ -164,41 +169,74 @@ class Hub:
 
     def __post_init__(self) -> None:
         self._rng = np.random.default_rng(self.seed)
-        self._states: dict[str, str] = {}
+        self._states: dict[str, str] = {}  # delivered
         self._kinds: dict[str, str] = {}
+        self._truth: dict[str, str] = {}  # what the sensor really reads
+        self._sent: dict[str, tuple[float, str]] = {}  # last queued (received, value)
         self._pending: list[tuple[float, int, SensorEvent]] = []
         self._counter = 0
+        self._now = -np.inf  # the last delivery time
+        self._since: dict[int, float] = {}  # id(Stuck) -> when it began to apply
+        self._done: set[tuple[int, float]] = set()  # Stuck boundaries already applied
         self._subscribers: list[tuple[str | None, Callable[[SensorEvent], None]]] = []
 
     # -- sensors report -------------------------------------------------------------
     def register(self, sensor_id: str, kind: str, value: str) -> None:
         """Declare a sensor and its initial state."""
         self._kinds[sensor_id] = kind
-        self._states[sensor_id] = value
+        self._states[sensor_id] = self._truth[sensor_id] = value
+        self._sent[sensor_id] = (-np.inf, value)
 
     def report(self, time: float, sensor_id: str, value: str) -> None:
         """A sensor reports a change that happened at ``time``; faults apply here."""
-        stuck = self._fault(Stuck, sensor_id, time)
-        if stuck is not None:
+        self._stuck_boundaries(sensor_id, time)
+        self._truth[sensor_id] = value
+        if self._fault(Stuck, sensor_id, time) is not None:
             return
         dropout = self._fault(Dropout, sensor_id, time)
         if dropout is not None and self._rng.random() < dropout.probability:
             return
+        self._queue(time, sensor_id, value)
+
+    def _queue(self, time: float, sensor_id: str, value: str) -> None:
+        """Send one event over the (maybe delayed) link, after the sensor's last one."""
         delay = self._fault(Delay, sensor_id, time)
-        received = time + (delay.seconds if delay is not None else 0.0)
+        received = max(time + (delay.seconds if delay is not None else 0.0),
+                       self._sent[sensor_id][0])
+        self._sent[sensor_id] = (received, value)
         event = SensorEvent(time, sensor_id, self._kinds[sensor_id], value, received)
         self._counter += 1
         heapq.heappush(self._pending, (received, self._counter, event))
 
+    def _shown(self, sensor_id: str, t: float) -> str:
+        """What the sensor shows at ``t``: a Stuck fault's value, or its real value."""
+        stuck = self._fault(Stuck, sensor_id, t)
+        return stuck.value if stuck is not None else self._truth[sensor_id]
+
+    def _boundaries(self, sensor_id: str | None = None) -> list[tuple[float, Stuck]]:
+        """Start and end times of the Stuck faults (of one sensor) not yet applied."""
+        out = []
+        for fault in self.faults:
+            if isinstance(fault, Stuck) and sensor_id in (None, fault.sensor):
+                since = self._since.get(id(fault), fault.start)
+                out += [(t, fault) for t in (since, fault.end)
+                        if t is not None and (id(fault), t) not in self._done]
+        return sorted(out, key=lambda b: b[0])
+
+    def _stuck_boundaries(self, sensor_id: str, until: float) -> None:
+        """Apply the starts and ends of Stuck faults on a sensor up to ``until``."""
+        for t, fault in self._boundaries(sensor_id):
+            if t > until:
+                break
+            self._done.add((id(fault), t))
+            if self._shown(sensor_id, t) != self._sent[sensor_id][1]:
+                self._queue(t, sensor_id, self._shown(sensor_id, t))
+
     def deliver(self, now: float) -> list[SensorEvent]:
         """Deliver every event received by ``now``: log it, update state, notify."""
-        for fault in self.faults:
-            stuck = isinstance(fault, Stuck) and fault.active(now)
-            if stuck and self._states.get(fault.sensor) != fault.value:
-                self._counter += 1
-                event = SensorEvent(now, fault.sensor, self._kinds[fault.sensor], fault.value,
-                                    now)
-                heapq.heappush(self._pending, (now, self._counter, event))
+        self._now = now
+        for sensor_id in {f.sensor for f in self.faults if isinstance(f, Stuck)}:
+            self._stuck_boundaries(sensor_id, now)
         delivered = []
         while self._pending and self._pending[0][0] <= now:
             _, _, event = heapq.heappop(self._pending)
@@ -216,16 +254,34 @@ class Hub:
         """Time of the next pending delivery [s] (``inf`` if none)."""
         return self._pending[0][0] if self._pending else np.inf
 
+    def next_fault_change(self, now: float) -> float:
+        """When a :class:`Stuck` fault next starts or ends [s] (``inf``: never); ``now``
+        if one is due and not yet applied."""
+        return max(now, self._boundaries()[0][0]) if self._boundaries() else np.inf
+
     # -- faults -----------------------------------------------------------------------
     def inject(self, fault: Fault) -> Fault:
-        """Add a fault (:class:`Dropout`, :class:`Delay` or :class:`Stuck`)."""
+        """Add a fault (:class:`Dropout`, :class:`Delay` or :class:`Stuck`).
+
+        A Stuck fault that starts before the last delivery applies from then on.
+        """
         if fault.sensor not in self._kinds:
             raise KeyError(f"unknown sensor {fault.sensor!r}; known: {sorted(self._kinds)}")
         self.faults.append(fault)
+        if isinstance(fault, Stuck):
+            self._since[id(fault)] = max(fault.start, self._now)
         return fault
 
     def clear_faults(self) -> None:
+        """Remove every fault; stuck sensors show their real values again from the last
+        delivery on."""
+        stuck = {f.sensor for f in self.faults if isinstance(f, Stuck) and f.active(self._now)}
         self.faults.clear()
+        self._since.clear()
+        self._done.clear()
+        for sensor_id in sorted(stuck):
+            if self._truth[sensor_id] != self._sent[sensor_id][1]:
+                self._queue(max(self._now, 0.0), sensor_id, self._truth[sensor_id])
 
     def _fault(self, kind: type, sensor_id: str, t: float) -> Fault | None:
         for fault in self.faults:

@@ -329,14 +329,16 @@ class Home:
         """Run the home for ``seconds`` of simulated time.
 
         While the person and robot are still, the clock jumps to the next thing that
-        will happen (an intention, a sensor timeout, a delayed delivery).
+        will happen (an intention, a sensor timeout, a delayed delivery, a fault's start
+        or end).
         """
         end = self.clock.now + float(seconds)
         while self.clock.now < end - 1e-9:
             if self.person.busy or self.robot.moving or self._held:
                 self.step(min(self.options.dt, end - self.clock.now))
                 continue
-            wake = min(self.person.next_wake(), self.hub.next_delivery(), end,
+            wake = min(self.person.next_wake(), self.hub.next_delivery(),
+                       self.hub.next_fault_change(self.clock.now), end,
                        *(s.next_change() for s in self.sensors.values()
                          if isinstance(s, MotionSensor)))
             if wake > self.clock.now + self.options.dt:
