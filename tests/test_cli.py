@@ -177,7 +177,7 @@ def test_plan_time_limit_is_kept_while_grounding(capsys, tmp_path):
 
     domain, problem = tmp_path / "d.pddl", tmp_path / "p.pddl"
     domain.write_text(ESCALATION_DOMAIN)
-    problem.write_text(escalation_problem(100))  # 10,000 bindings of give_next_prompt
+    problem.write_text(escalation_problem(100))  # grounding reads the clock at its first binding
     code, out, _ = run(capsys, "plan", domain, problem, "--time-limit", "1e-9")
     assert code == 1 and out.startswith("No plan found in time")
     assert "time limit of 1e-09 s reached while grounding" in out
