@@ -39,3 +39,9 @@ def test_home_time_comes_from_its_clock() -> None:
         home.advance_to("22:30")
         assert home.clock.time_of_day == "22:30:00"
         assert home.schedule.is_night(home.clock.now)
+
+
+def test_a_schedule_without_doses_has_no_next_dose() -> None:
+    schedule = Schedule((), ("21:00", "07:00"))
+    assert schedule.next_medication(parse_time("09:00")) is None
+    assert schedule.due(0.0, 3 * 86_400.0) == []

@@ -12,6 +12,7 @@ unusual.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from carebook.home.errors import HomeError
@@ -35,6 +36,36 @@ def parse_time(text: str | float) -> float:
         raise HomeError(f"expected a time of day HH:MM or HH:MM:SS, got {text!r}")
     hours, minutes, seconds = (int(p) for p in [*parts, "0"][:3])
     return float(hours * 3600 + minutes * 60 + seconds)
+
+
+def _seconds(value: object) -> float:
+    """``value`` as a float if it is a finite number ``>= 0``, else ``nan``."""
+    try:
+        t = float(value)
+    except (TypeError, ValueError):
+        return math.nan
+    return t if not isinstance(value, bool) and math.isfinite(t) and t >= 0 else math.nan
+
+
+def _absolute(time: str | float) -> float:
+    """``"HH:MM"`` or a finite number of seconds ``>= 0`` -> seconds; else HomeError."""
+    if isinstance(time, str):
+        return parse_time(time)
+    t = _seconds(time)
+    if math.isnan(t):
+        raise HomeError(f"expected a time HH:MM or a finite number of seconds >= 0 since "
+                        f"midnight of day 0, got {time!r}")
+    return t
+
+
+def duration(seconds: float) -> float:
+    """``seconds`` as a float if it is a finite number ``>= 0``, else HomeError."""
+    t = _seconds(seconds)
+    if math.isnan(t):
+        backwards = isinstance(seconds, int | float) and seconds < 0
+        raise HomeError(f"expected a finite number of seconds >= 0, got {seconds!r}"
+                        + (" (the clock never runs backwards)" if backwards else ""))
+    return t
 
 
 def format_time(seconds: float) -> str:
@@ -63,13 +94,47 @@ class Clock:
 
     @classmethod
     def at(cls, time: str | float) -> Clock:
-        return cls(parse_time(time))
+        """A clock showing ``time``: ``"HH:MM"`` of day 0, or seconds since its midnight.
+
+        Raises
+        ------
+        HomeError
+            If ``time`` is not a time of day, or a number of seconds that is not finite
+            and ``>= 0``.
+        """
+        return cls(_absolute(time))
+
+    def next_showing(self, time: str | float) -> float:
+        """The time [s] the clock will next show ``time``.
+
+        A time of day ``"HH:MM"`` (or ``"HH:MM:SS"``) is the next moment, now or later,
+        at which the clock shows it: ``"01:00"`` at 23:00 is 01:00 tomorrow.  A number
+        is an absolute time [s since midnight of day 0] and must not have passed.
+
+        Raises
+        ------
+        HomeError
+            If ``time`` is not a time of day, not a finite number of seconds, or an
+            absolute time before now (the clock never runs backwards).
+        """
+        if isinstance(time, str):
+            t = self.day * DAY + parse_time(time)
+            return t if t >= self.now - 1e-9 else t + DAY
+        t = _absolute(time)
+        if t < self.now - 1e-9:
+            raise HomeError(f"{format_time(t)} ({t:g} s) has passed: the clock shows "
+                            f"{format_time(self.now)} and never runs backwards")
+        return max(t, self.now)
 
     def advance(self, seconds: float) -> float:
-        """Move time forward by ``seconds`` (>= 0) and return the new time."""
-        if seconds < 0:
-            raise ValueError("the clock never runs backwards")
-        self.now = round(self.now + seconds, 9)
+        """Move time forward by ``seconds`` (finite, >= 0) and return the new time.
+
+        Raises
+        ------
+        HomeError
+            If ``seconds`` is negative (the clock never runs backwards) or not finite.
+        """
+        self.now = round(self.now + duration(seconds), 9)
         return self.now
 
     @property
@@ -114,8 +179,11 @@ class Schedule:
         """Dose times as seconds since midnight, sorted."""
         return sorted(parse_time(m) for m in self.medication)
 
-    def next_medication(self, t: float) -> float:
-        """Absolute time [s] of the first dose due at or after ``t``."""
+    def next_medication(self, t: float) -> float | None:
+        """Absolute time [s] of the first dose due at or after ``t``; ``None`` when the
+        schedule has no medication times."""
+        if not self.medication:
+            return None
         day = (t // DAY) * DAY
         candidates = [day + m + k * DAY for k in (0, 1) for m in self.medication_times()]
         return min(c for c in candidates if c >= t)

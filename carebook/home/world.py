@@ -16,6 +16,7 @@ thing that happens when nothing moves, so hours of a quiet evening cost little.
 from __future__ import annotations
 
 import math
+import weakref
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,7 +25,7 @@ import numpy as np
 
 from carebook.home.behaviour import BehaviourProfile, Intention, make_routine, profile, scenario
 from carebook.home.bullet import pb
-from carebook.home.clock import Clock, Schedule, parse_time
+from carebook.home.clock import Clock, Schedule, duration
 from carebook.home.grid import OccupancyGrid, occupancy_grid
 from carebook.home.layout import Layout, load_layout
 from carebook.home.paths import RouteGraph
@@ -39,8 +40,7 @@ DOOR_LEAF_THICKNESS = 0.04  # [m]
 
 @dataclass(frozen=True)
 class HomeOptions:
-    """Step, physics and routine horizon of a :class:`Home`, and its sensors' and robot's
-    options."""
+    """Step, physics, routine horizon, sensor and robot options of a :class:`Home`."""
 
     dt: float = 0.05  # [s] simulated time per step
     physics: bool = True  # run a pybullet step each step (gravity, contacts, motors)
@@ -79,7 +79,14 @@ class Home:
         person_seed, hub_seed, routine_seed = np.random.SeedSequence(seed).spawn(3)
         self.clock = Clock.at(start)
         self.schedule = Schedule(tuple(self.layout.medication_times), self.layout.night)
-        self.client = pb.connect(pb.DIRECT)
+        behaviour_profile = profile(behaviour)  # a bad name fails before pybullet starts
+        if script is None:
+            t0 = self.clock.now
+            intentions = make_routine(behaviour_profile, self.schedule, t0,
+                                      t0 + self.options.routine_hours * 3600,
+                                      np.random.default_rng(routine_seed))
+        else:
+            intentions = scenario(script) if isinstance(script, str) else list(script)
         self.bodies: dict[str, int] = {}
         self._listeners: list[Callable[[Home], None]] = []
         self._open: dict[str, bool] = {d: False for d, door in self.layout.doors.items()
@@ -89,45 +96,45 @@ class Home:
         self._held: set[str] = set()
         self._obstacles: set[str] = set()
         self.last_grasped_from: dict[str, np.ndarray] = {}
-        c = self.client
-        pb.setGravity(0, 0, self.options.gravity, physicsClientId=c)
-        pb.setTimeStep(self.options.dt, physicsClientId=c)
-        self._build_static()
-        self.robot = Robot(c, self.layout.robot_start, self.options.robot)
-        self.bodies["robot"] = self.robot.body
-        self.routes = RouteGraph(self.layout)
-        behaviour_profile = profile(behaviour)
-        if script is None:
-            t0 = self.clock.now
-            intentions = make_routine(behaviour_profile, self.schedule, t0,
-                                      t0 + self.options.routine_hours * 3600,
-                                      np.random.default_rng(routine_seed))
-        else:
-            intentions = scenario(script) if isinstance(script, str) else list(script)
-        self.person = Person(self, behaviour_profile, np.random.default_rng(person_seed),
-                             intentions)
-        self.bodies["person"] = self.person.body
-        self.bodies["person_hand"] = self.person.hand_body
-        self.hub = Hub(seed=int(hub_seed.generate_state(1)[0]))
-        self.sensors: dict[str, MotionSensor | ContactSensor] = {}
-        for spec in self.layout.sensors:
-            sensor = (MotionSensor(spec, self.layout, self.options.sensors)
-                      if spec.kind == "motion" else ContactSensor(spec))
-            self.sensors[spec.id] = sensor
-            self.hub.register(spec.id, spec.kind, sensor.value)
-        self.semantic_map = SemanticMap.from_layout(self.layout, self.robot.footprint_radius)
-        self._poll()
+        self.client = c = pb.connect(pb.DIRECT)
+        # Neither a failure while building nor a home dropped unclosed leaks the client.
+        self._finalizer = weakref.finalize(self, pb.disconnect, physicsClientId=c)
+        try:
+            pb.setGravity(0, 0, self.options.gravity, physicsClientId=c)
+            pb.setTimeStep(self.options.dt, physicsClientId=c)
+            self._build_static()
+            self.robot = Robot(c, self.layout.robot_start, self.options.robot)
+            self.bodies["robot"] = self.robot.body
+            self.routes = RouteGraph(self.layout)
+            self.person = Person(self, behaviour_profile, np.random.default_rng(person_seed),
+                                 intentions)
+            self.bodies["person"] = self.person.body
+            self.bodies["person_hand"] = self.person.hand_body
+            self.hub = Hub(seed=int(hub_seed.generate_state(1)[0]))
+            self.sensors: dict[str, MotionSensor | ContactSensor] = {}
+            for spec in self.layout.sensors:
+                sensor = (MotionSensor(spec, self.layout, self.options.sensors)
+                          if spec.kind == "motion" else ContactSensor(spec))
+                self.sensors[spec.id] = sensor
+                self.hub.register(spec.id, spec.kind, sensor.value)
+            self.semantic_map = SemanticMap.from_layout(self.layout, self.robot.footprint_radius)
+            self._poll()
+        except BaseException:
+            self.close()
+            raise
 
     # -- building ------------------------------------------------------------------------
     def _box(self, name: str, center: tuple[float, float, float],
              half: tuple[float, float, float], color: tuple[float, ...], mass: float = 0.0,
-             yaw: float = 0.0, collide: bool = True) -> int:
+             yaw: float = 0.0, collide: bool = True, cylinder: bool = False) -> int:
+        """A box (or an upright cylinder of radius ``half[0]``) body named ``name``."""
         c = self.client
-        col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=c) \
+        shape = ({"shapeType": pb.GEOM_CYLINDER, "radius": half[0]} if cylinder
+                 else {"shapeType": pb.GEOM_BOX, "halfExtents": half})
+        col = pb.createCollisionShape(**shape, height=2 * half[2], physicsClientId=c) \
             if collide else -1
-        vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half,
-                                   rgbaColor=[*color[:3], color[3] if len(color) > 3 else 1.0],
-                                   physicsClientId=c)
+        vis = pb.createVisualShape(**shape, length=2 * half[2], physicsClientId=c,
+                                   rgbaColor=[*color[:3], color[3] if len(color) > 3 else 1.0])
         body = pb.createMultiBody(mass, col, vis, center,
                                   pb.getQuaternionFromEuler([0, 0, yaw]), physicsClientId=c)
         self.bodies[name] = body
@@ -158,21 +165,12 @@ class Home:
         back = (sx - 0.45 * math.cos(syaw), sy - 0.45 * math.sin(syaw))
         self._box("charging_station", (*back, 0.15), (0.08, 0.25, 0.15), (0.2, 0.7, 0.3),
                   yaw=syaw)
-        c = self.client
         for obj in layout.objects.values():
             f = layout.furniture[obj.on]
             pos = (f.center[0] + obj.offset[0], f.center[1] + obj.offset[1],
                    f.height + obj.size[2] / 2 + 1e-3)
-            if obj.shape == "box":
-                self._box(obj.name, pos, tuple(s / 2 for s in obj.size), obj.color, obj.mass)
-            else:
-                r, h = obj.size[0] / 2, obj.size[2]
-                col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=r, height=h,
-                                              physicsClientId=c)
-                vis = pb.createVisualShape(pb.GEOM_CYLINDER, radius=r, length=h,
-                                           rgbaColor=[*obj.color, 1], physicsClientId=c)
-                self.bodies[obj.name] = pb.createMultiBody(obj.mass, col, vis, pos,
-                                                           physicsClientId=c)
+            self._box(obj.name, pos, tuple(s / 2 for s in obj.size), obj.color, obj.mass,
+                      cylinder=obj.shape != "box")
 
     def _leaf_pose(self, door: str, is_open: bool) -> tuple[tuple, tuple, float]:
         """(center, half extents, yaw) of a door leaf, closed in the gap or swung inwards."""
@@ -180,20 +178,16 @@ class Home:
         w, t, h = d.width, DOOR_LEAF_THICKNESS, DOOR_LEAF_HEIGHT
         inside = d.between[0] if d.between[1] == "outside" else d.between[1]
         room = self.layout.rooms.get(inside)
-        nx, ny = d.normal
         sign = 1.0
         if room is not None:
-            cx, cy = room.center
+            (cx, cy), (nx, ny) = room.center, d.normal
             sign = 1.0 if (cx - d.at[0]) * nx + (cy - d.at[1]) * ny > 0 else -1.0
-        if d.axis == "x":
-            if not is_open:
-                return ((d.at[0], d.at[1], h / 2), (w / 2, t / 2, h / 2), 0.0)
-            hinge = (d.at[0] - w / 2, d.at[1])
-            return ((hinge[0] + t / 2, hinge[1] + sign * w / 2, h / 2), (t / 2, w / 2, h / 2), 0.0)
-        if not is_open:
-            return ((d.at[0], d.at[1], h / 2), (t / 2, w / 2, h / 2), 0.0)
-        hinge = (d.at[0], d.at[1] - w / 2)
-        return ((hinge[0] + sign * w / 2, hinge[1] + t / 2, h / 2), (w / 2, t / 2, h / 2), 0.0)
+        a, b = (0, 1) if d.axis == "x" else (1, 0)  # along the wall, across it
+        center, half = list(d.at), [0.0, 0.0]
+        half[a], half[b] = (t / 2, w / 2) if is_open else (w / 2, t / 2)
+        if is_open:  # turned about the hinge at one end of the gap, into the room
+            center[a], center[b] = center[a] - w / 2 + t / 2, center[b] + sign * w / 2
+        return ((*center, h / 2), (*half, h / 2), 0.0)
 
     # -- doors ----------------------------------------------------------------------------
     def door_open(self, door: str) -> bool:
@@ -206,19 +200,16 @@ class Home:
             raise KeyError(f"{door!r} has no door leaf; doors with leaves: {sorted(self._open)}")
         self._open[door] = is_open
         center, half, _ = self._leaf_pose(door, is_open)
-        body = self.bodies[f"door-{door}"]
         # The leaf's box keeps its shape; an open leaf is the closed box turned 90 degrees.
         yaw = 0.0 if half == self._leaf_pose(door, False)[1] else math.pi / 2
-        pb.resetBasePositionAndOrientation(body, center, pb.getQuaternionFromEuler([0, 0, yaw]),
+        pb.resetBasePositionAndOrientation(self.bodies[f"door-{door}"], center,
+                                           pb.getQuaternionFromEuler([0, 0, yaw]),
                                            physicsClientId=self.client)
 
     def door_between(self, p: tuple, q: tuple) -> str | None:
         """The leaf door crossed by the route edge p→q, if any."""
-        g = self.routes.graph
-        if g.has_edge(p, q):
-            door = g.edges[p, q].get("door")
-            return door if door in self._open else None
-        return None
+        door = self.routes.graph.edges.get((p, q), {}).get("door")
+        return door if door in self._open else None
 
     # -- obstacles the map does not know ------------------------------------------------------
     def add_obstacle(self, name: str, at: tuple[float, float], half: tuple[float, float],
@@ -321,18 +312,21 @@ class Home:
             if dt != self.options.dt:
                 pb.setTimeStep(self.options.dt, physicsClientId=self.client)
             self.robot.after_physics()
-        self._poll()
-        for callback in list(self._listeners):
-            callback(self)
+        self._after_step()
 
     def advance(self, seconds: float) -> None:
-        """Run the home for ``seconds`` of simulated time.
+        """Run the home for ``seconds`` (finite, ``>= 0``) of simulated time.
 
         While the person and robot are still, the clock jumps to the next thing that
         will happen (an intention, a sensor timeout, a delayed delivery, a fault's start
         or end).
+
+        Raises
+        ------
+        HomeError
+            If ``seconds`` is negative or not a finite number.
         """
-        end = self.clock.now + float(seconds)
+        end = self.clock.now + duration(seconds)
         while self.clock.now < end - 1e-9:
             if self.person.busy or self.robot.moving or self._held:
                 self.step(min(self.options.dt, end - self.clock.now))
@@ -344,18 +338,27 @@ class Home:
             if wake > self.clock.now + self.options.dt:
                 self.clock.advance(wake - self.clock.now)
                 self.person.update(0.0)
-                self._poll()
-                for callback in list(self._listeners):
-                    callback(self)
+                self._after_step()
             else:
                 self.step(min(self.options.dt, end - self.clock.now))
 
     def advance_to(self, time: str | float) -> None:
-        """Run until the clock shows ``time`` (``"HH:MM"`` today, or absolute seconds)."""
-        t = parse_time(time) if isinstance(time, str) else float(time)
-        if isinstance(time, str):
-            t += self.clock.day * 86_400.0
-        self.advance(max(0.0, t - self.clock.now))
+        """Run until the clock next shows ``time`` (:meth:`Clock.next_showing`).
+
+        ``"HH:MM"`` is the next such time of day, now or later (``"01:00"`` at 23:00 runs
+        to 01:00 tomorrow); a number is an absolute time [s since midnight of day 0].
+
+        Raises
+        ------
+        HomeError
+            If ``time`` is not a time of day, or an absolute time that has passed.
+        """
+        self.advance(self.clock.next_showing(time) - self.clock.now)
+
+    def _after_step(self) -> None:
+        self._poll()
+        for callback in list(self._listeners):
+            callback(self)
 
     def _poll(self) -> None:
         now = self.clock.now
@@ -385,10 +388,9 @@ class Home:
 
     # -- lifetime -------------------------------------------------------------------------------
     def close(self) -> None:
-        """Disconnect this home's pybullet client."""
-        if self.client is not None and self.client >= 0:
-            pb.disconnect(physicsClientId=self.client)
-            self.client = -1
+        """Disconnect this home's pybullet client (again: nothing happens)."""
+        self._finalizer()
+        self.client = -1
 
     def __enter__(self) -> Home:
         return self
