@@ -7,7 +7,7 @@ import itertools
 import numpy as np
 import pytest
 
-from carebook.home import PROFILES, Home, Schedule, make_routine, parse_time
+from carebook.home import PROFILES, Home, HomeError, Schedule, make_routine, parse_time
 
 
 def _t(text: str) -> float:
@@ -124,3 +124,98 @@ def test_reminder_answers_follow_the_profile() -> None:
             answers = [home.person.remind("medication") for _ in range(200)]
             follows[name] = np.mean(answers)
     assert follows["early"] > 0.85 > follows["late"]
+
+
+def _holding_the_pill_box(home: Home) -> None:
+    home.place_object("pill_box", on="kitchen_table", at=(5.2, 1.8))
+    while home.person.holding is None and home.clock.now < _t("20:10"):
+        home.step()
+    assert home.person.holding == "pill_box"
+
+
+def _remind_until_followed(home: Home, topic: str) -> None:
+    assert any(home.person.remind(topic) for _ in range(20))
+
+
+def _pill_box_is_back(home: Home) -> None:
+    assert home.person.holding is None
+    assert home.semantic_map.where_is("pill_box").parent == "kitchen_table"
+    assert home.object_position("pill_box")[:2] == pytest.approx((5.2, 1.8), abs=1e-3)
+    steps = []
+    home.on_step(steps.append)
+    home.advance(3600)  # nothing in hand: the quiet hour is jumped over
+    assert len(steps) < 100
+
+
+def test_a_medication_reminder_while_holding_the_pill_box_carries_on() -> None:
+    with Home("default", seed=1, start="19:59", script="takes_medication_2000",
+              behaviour="early") as home:
+        _holding_the_pill_box(home)
+        _remind_until_followed(home, "medication")
+        home.advance_to("20:30")
+        assert not home.person.events("could_not_find_pill_box")
+        assert len(home.person.events("took_medication")) == 1  # no second dose
+        _pill_box_is_back(home)
+
+
+def test_a_stay_inside_reminder_while_holding_puts_the_pill_box_back_first() -> None:
+    with Home("default", seed=1, start="19:59", script="takes_medication_2000",
+              behaviour="early") as home:
+        _holding_the_pill_box(home)
+        _remind_until_followed(home, "stay_inside")
+        home.advance(300)
+        assert not home.person.events("could_not_find_pill_box")
+        assert home.person.activity == "in_bed"
+        _pill_box_is_back(home)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_an_unknown_reminder_is_a_home_error_and_draws_nothing(seed: int) -> None:
+    def first_answer(home: Home) -> bool:
+        return home.person.remind("medication", modality="video")
+
+    with Home("default", seed=seed, behaviour="late", script="quiet_evening") as home:
+        expected = first_answer(home)
+    with Home("default", seed=seed, behaviour="late", script="quiet_evening") as home:
+        with pytest.raises(HomeError, match=r"topic 'bogus'.*'medication', 'stay_inside'"):
+            home.person.remind("bogus")
+        with pytest.raises(HomeError, match=r"modality 'telepathy'.*'speech', 'video'"):
+            home.person.remind("medication", modality="telepathy")
+        assert not home.person.events("reminded")
+        assert first_answer(home) == expected
+
+
+def test_night_wandering_falls_in_the_first_three_hours_of_the_night() -> None:
+    schedule = Schedule(("08:00", "20:00"), ("21:00", "07:00"))
+    hours = []
+    for seed in range(300):
+        routine = make_routine(PROFILES["late"], schedule, _t("19:00"), _t("19:00") + 3 * 86_400,
+                               np.random.default_rng(seed))
+        hours += [(i.time - _t("21:00")) % 86_400 / 3600 for i in routine
+                  if i.activity == "go_to_door"]
+    assert hours and max(hours) <= 3.0
+    assert min(hours) < 0.5 and max(hours) > 2.5  # uniform over the three hours
+
+
+def test_a_night_already_under_way_at_the_start_is_not_skipped() -> None:
+    schedule = Schedule(("08:00", "20:00"), ("21:00", "07:00"))
+    start, end = _t("23:00"), _t("23:00") + 6 * 3600
+    doors = 0
+    for seed in range(200):
+        routine = make_routine(PROFILES["late"], schedule, start, end,
+                               np.random.default_rng(seed))
+        beds = [i.time for i in routine if i.activity == "go_to_bed"]
+        assert len(beds) == 1 and start <= beds[0] <= start + 3600
+        wanders = [i.time for i in routine if i.activity == "go_to_door"]
+        assert all(start <= t <= start + 3 * 3600 for t in wanders)
+        doors += len(wanders)
+    assert 60 < doors < 140  # the late stage wanders on half the nights
+
+
+def test_an_unknown_activity_is_a_home_error_and_changes_nothing() -> None:
+    with Home("default", seed=0, script="quiet_evening") as home:
+        home.person.start("visit:medication_spot")
+        for bad in ("dance", "visit:moon"):
+            with pytest.raises(HomeError, match="choose from"):
+                home.person.start(bad)
+        assert [a.target for a in home.person.queue] == ["medication_spot"]

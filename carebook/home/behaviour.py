@@ -79,8 +79,9 @@ def make_routine(behaviour: BehaviourProfile, schedule: Schedule, start: float, 
     """Draw the intentions between ``start`` and ``end`` [s] for one profile.
 
     Per due dose: take it a few minutes late, or forget it (``forget_medication``).
-    Per night: go to bed 0–60 min after the night starts; with ``wander_at_night``,
-    head for the front door at a uniform time in the first three hours of the night.
+    Per night: go to bed at a uniform time in the first hour of the night; with
+    ``wander_at_night``, head for the front door at a uniform time in its first three
+    hours.  A night already under way at ``start`` counts from ``start`` (to its end).
     """
     out = []
     for t in schedule.due(start, end):
@@ -88,17 +89,20 @@ def make_routine(behaviour: BehaviourProfile, schedule: Schedule, start: float, 
         out.append(Intention(t + late, "take_medication",
                              forget=bool(rng.random() < behaviour.forget_medication)))
     night0 = parse_time(schedule.night[0])
+    length = (parse_time(schedule.night[1]) - night0) % DAY or DAY  # as Schedule.is_night
     day = (start // DAY) * DAY
-    for k in range(int((end - day) // DAY) + 1):
+    for k in range(-1, int((end - day) // DAY) + 1):
         t_night = day + k * DAY + night0
-        if t_night + 3600 < start or t_night >= end:
+        if t_night + length <= start or t_night >= end:
             continue
-        bed = t_night + float(rng.uniform(0.0, 3600.0))
-        if start <= bed < end:
+        begin = max(t_night, start)
+        left = t_night + length - begin
+        bed = begin + float(rng.uniform(0.0, min(3600.0, left)))
+        if bed < end:
             out.append(Intention(bed, "go_to_bed"))
         if rng.random() < behaviour.wander_at_night:
-            wander = bed + float(rng.uniform(600.0, 3 * 3600.0))
-            if start <= wander < end:
+            wander = begin + float(rng.uniform(0.0, min(3 * 3600.0, left)))
+            if wander < end:
                 out.append(Intention(wander, "go_to_door"))
     return sorted(out)
 

@@ -21,8 +21,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from carebook.home.behaviour import BehaviourProfile, Intention
+from carebook.home.behaviour import ACTIVITIES, BehaviourProfile, Intention
 from carebook.home.bullet import pb
+from carebook.home.errors import HomeError
 
 if TYPE_CHECKING:
     from carebook.home.world import Home
@@ -32,6 +33,8 @@ BODY_HEIGHT = 1.65  # [m]
 REACH = 0.95  # [m] horizontal reach from the body centre
 HAND_REST = (0.1, -0.28, 0.85)  # [m] right hand at the hip, body frame
 MOUTH = (0.14, 0.0, 1.5)  # [m] body frame
+REMINDER_TOPICS = ("medication", "stay_inside")  # what the robot may remind of
+MODALITIES = ("speech", "video")  # how: the robot speaks, or plays the caregiver's video
 
 
 @dataclass(frozen=True)
@@ -114,11 +117,27 @@ class Person:
         return [e for e in self.log if what is None or e.what == what]
 
     # -- intentions -> actions --------------------------------------------------------------
-    def start(self, activity: str) -> None:
-        """Begin an activity now, replacing whatever the person was doing."""
+    def start(self, activity: str, *, put_back: bool = True) -> None:
+        """Begin an activity now, replacing whatever the person was doing.
+
+        With ``put_back``, whatever the person holds is first put back where it was
+        picked up from.
+
+        Raises
+        ------
+        HomeError
+            For an activity not in :data:`~carebook.home.behaviour.ACTIVITIES` nor
+            ``visit:<spot>`` of a spot of the layout.
+        """
+        spot = activity.split(":", 1)[1] if activity.startswith("visit:") else None
+        if activity not in ACTIVITIES and spot not in self.home.layout.spots:
+            raise HomeError(f"unknown activity {activity!r}; choose from {list(ACTIVITIES)} "
+                            f"or visit:<spot> of {sorted(self.home.layout.spots)}")
         self.queue.clear()
         spots = self.home.layout.spots
         a = _Action
+        if put_back:
+            self.queue.extend(self._put_back())
         if activity == "take_medication":
             if self.rng.random() < self.behaviour.cannot_find_pill_box:
                 self.queue.extend([a("walk", "medication_spot"),
@@ -139,43 +158,62 @@ class Person:
                                a("note", "in_bed")])
         elif activity == "sit":
             self.queue.extend([a("walk", self.seat), a("note", "sitting")])
-        elif activity.startswith("visit:"):
-            self.queue.append(a("walk", activity.split(":", 1)[1]))
         else:
-            raise ValueError(f"unknown activity {activity!r}")
+            self.queue.append(a("walk", activity.split(":", 1)[1]))
         self.activity = activity
 
     def remind(self, topic: str, modality: str = "speech") -> bool:
         """The robot reminds the person; returns True if they follow the reminder.
 
-        ``topic`` is ``"medication"`` (go and take the dose) or ``"stay_inside"`` (come
-        back in, close the door, go to bed); ``modality`` ``"speech"`` or ``"video"``
-        (the caregiver's recorded request, seed 000).
+        A person already taking their medication when reminded of it carries on.
+
+        Parameters
+        ----------
+        topic
+            ``"medication"`` (go and take the dose) or ``"stay_inside"`` (come back in,
+            close the door, go to bed).
+        modality
+            ``"speech"`` or ``"video"`` (the caregiver's recorded request, seed 000).
+
+        Raises
+        ------
+        HomeError
+            For a topic or modality not in :data:`REMINDER_TOPICS` / :data:`MODALITIES`.
         """
+        for what, value, accepted in (("topic", topic, REMINDER_TOPICS),
+                                      ("modality", modality, MODALITIES)):
+            if value not in accepted:
+                raise HomeError(f"unknown reminder {what} {value!r}; choose from "
+                                f"{list(accepted)}")
         p = self.behaviour.follow_video if modality == "video" else self.behaviour.follow_reminder
         follows = bool(self.rng.random() < p)
         self.note("reminded", f"{topic}/{modality}/{'follows' if follows else 'ignores'}")
         if not follows:
             return False
         if topic == "medication":
-            self.start("take_medication")
-        elif topic == "stay_inside":
+            if not (self.activity == "take_medication" and self.queue):
+                self.start("take_medication")
+        else:
             self.queue.clear()
             door = self.home.front_door
-            steps = [_Action("walk", "front_door_inside")] if self.room == "outside" else []
+            steps = self._put_back()
+            if self.room == "outside":
+                steps.append(_Action("walk", "front_door_inside"))
             if self.home.door_open(door):
                 steps.append(_Action("door", (door, False), 2.0))
             self.queue.extend(steps)
             self.start_after("go_to_bed")
-        else:
-            raise ValueError(f"unknown reminder topic {topic!r}")
         return True
 
     def start_after(self, activity: str) -> None:
         """Append an activity after the current queue."""
         pending = list(self.queue)
-        self.start(activity)
+        self.start(activity, put_back=False)
         self.queue.extendleft(reversed(pending))
+
+    def _put_back(self) -> list[_Action]:
+        """Putting down what the person holds (nothing if their hand is empty)."""
+        return [] if self.holding is None else [_Action("put_down", self.holding, 2.0)]
 
     # -- simulation ---------------------------------------------------------------------
     def update(self, dt: float) -> None:
