@@ -94,6 +94,7 @@ def _write(tmp_path: Path, mutate) -> Path:
     (lambda d: d["sensors"][5].update(door="hall_kitchen"), "sensors[5].door"),
     (lambda d: d["sensors"][0].update(kind="smoke"), "sensors[0].kind"),
     (lambda d: d["schedule"].update(medication=["8 pm"]), "schedule.medication"),
+    (lambda d: d["schedule"].update(night=["07:00", "07:00"]), "schedule.night"),
     (lambda d: d["person"].update(start="garden"), "person.start"),
     # values: finite, positive, house-sized, in place (found by a bad-input review)
     (lambda d: d["furniture"]["sofa"].update(size=[float("nan"), 0.8, 0.45]),

@@ -194,6 +194,8 @@ def parse_layout(data: Any, path: Path) -> Layout:
                 schedule.fail(key, f"expected HH:MM times, got {t!r}")
     if len(night) != 2:
         schedule.fail("night", "expected [start, end]")
+    if parse_time(night[0]) == parse_time(night[1]):
+        schedule.fail("night", f"starts and ends at {night[0]}: expected two different times")
     layout = Layout(
         name=root.text("name", path.stem), file=str(path),
         description=root.get("description", ""), walls=wall_spec, rooms=rooms, doors=doors,
