@@ -26,9 +26,9 @@ cells each planner expanded are reported beside the times, because they explain 
   the edge update and reading the path off the ``g`` values (12×);
 * after a doorway is blocked, every cell whose route to the goal ran through it and
   whose key lies below the robot's is raised, and its dependants' ``rhs`` recomputed:
-  ~900 expansions against A*'s ~5,000, each dearer than an A* expansion, so 2.6× — below
-  the 10× target.  The expansion ratio (6×) bounds what any constant-factor speed-up of
-  the same algorithm could reach: a blocked door changes the topology, not a detail.
+  ~900 expansions against A*'s ~5,000, each dearer than an A* expansion, so 2.6–3× —
+  below the 10× target.  The expansion ratio (~6×) bounds what any constant-factor
+  speed-up of the same algorithm could reach: a blocked door changes the topology.
 """
 
 from __future__ import annotations
