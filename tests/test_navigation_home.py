@@ -48,6 +48,13 @@ def test_replans_at_5_hz_of_simulated_time_whatever_the_hour(hour):
     assert outcome.replans >= (len(outcome.trajectory) - 2) / 2
 
 
+def test_parking_candidates_are_indoors(home):
+    outcome = Navigator(home).go_to_furniture("high_shelf")  # 20 cm from the east wall
+    assert outcome.succeeded, outcome.detail
+    ranked = outcome.parking.ranked
+    assert ranked and all(home.layout.room_at(*p.xy) != "outside" for p in ranked)
+
+
 def test_parks_in_front_of_the_person_outside_personal_space(home):
     outcome = Navigator(home).go_to_person()
     assert outcome.succeeded, outcome.detail

@@ -36,6 +36,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from scipy import ndimage
 
+from carebook.home.layout import OUTSIDE
 from carebook.skills.navigation import dwa
 from carebook.skills.navigation.costmap import disc_points
 from carebook.skills.navigation.dstar_lite import DStarLite
@@ -172,7 +173,7 @@ class Navigator:
         obstacles = np.vstack([self._static_points, person])
         robot_xy = np.array(self.home.robot.base_pose()[:2])
         result = select_parking(target, robot_xy, obstacles, self.options.parking,
-                                is_free=self.costmap.is_free,
+                                is_free=self._parkable,
                                 footprint_radius=self.home.robot.footprint_radius)
         tried = result.ranked[: self.options.candidates_tried]
         if not tried:
@@ -261,6 +262,11 @@ class Navigator:
         trajectory.append(np.array(home.robot.base_pose()))
         return self._end("succeeded", goal, t0, travelled, replans, stops, trajectory,
                          waypoints, accuracy)
+
+    def _parkable(self, xy: np.ndarray) -> bool:
+        """A parking position: free in the cost map and indoors (the grid's margin
+        beyond the outer walls is free space too, but no place to park)."""
+        return self.costmap.is_free(xy) and self.home.layout.room_at(*xy) != OUTSIDE
 
     def forget_sightings(self) -> None:
         """Drop what the laser marked in earlier navigations (cost map and graph)."""
