@@ -58,15 +58,28 @@ def plot_costmap(costmap: Costmap, paths: Sequence[tuple[str, np.ndarray]] = (),
     return fig
 
 
+def _cell_edges(samples: np.ndarray) -> tuple[float, float]:
+    """First and last edge of the cells centred on evenly spaced ``samples``.
+
+    An image spans its cells' edges, so the extent runs half a step beyond the first and
+    last sample; a single (or repeated) sample gets a cell 0.02 wide.
+    """
+    first, last = float(samples[0]), float(samples[-1])
+    step = (last - first) / (len(samples) - 1) if len(samples) > 1 else 0.0
+    half = abs(step) / 2 if step else 0.01
+    return (first - half, last + half) if last >= first else (first + half, last - half)
+
+
 def plot_dwa_utility(result: DwaResult, title: str = "") -> Figure:
     """The value ``V = w1 H + w2 S + w3 D`` over the velocity grid, like the seed's Fig. 7.
 
-    Unsafe velocities (outside ``V_safe``) are hatched; the chosen one is a star.
+    Unsafe velocities (outside ``V_safe``) are hatched; the chosen one is a star.  Each
+    pixel is centred on its ``(v, ω)`` sample, where the hatching and the star are drawn.
     """
     fig = Figure(figsize=(9, 3.6))
     panels = (("value V", result.utility), ("distance D", result.distance),
               ("heading H", result.heading))
-    extent = (result.w[0], result.w[-1], result.v[0], result.v[-1])
+    extent = (*_cell_edges(result.w), *_cell_edges(result.v))
     for k, (name, grid) in enumerate(panels):
         ax = fig.add_subplot(1, 3, k + 1)
         image = ax.imshow(grid, origin="lower", extent=extent, aspect="auto", cmap="viridis")
@@ -105,15 +118,45 @@ def plot_parking(results: Sequence[ParkingResult], costmap: Costmap | None = Non
     return fig
 
 
-def plot_drive(costmap: Costmap, outcomes: Sequence[NavigationOutcome], title: str = ""
-               ) -> Figure:
-    """Trajectories of navigate outcomes over the cost map, with their end poses."""
+def plot_drive(costmap: Costmap, outcomes: Sequence[NavigationOutcome], title: str = "",
+               labels: Sequence[str] | None = None) -> Figure:
+    """Trajectories of navigate outcomes over the cost map, with their end poses.
+
+    Parameters
+    ----------
+    costmap
+        The cost map drawn underneath.
+    outcomes
+        The drives, in the order they happened.
+    title
+        Figure title (default ``"driven trajectories"``).
+    labels
+        One legend entry per outcome, e.g. ``["to the person", "to the shelf"]``.  By
+        default each drive is told apart by its number, how it ended and how far it
+        went: ``"drive 1: succeeded, 2.0 m"``.
+
+    Returns
+    -------
+    Figure
+        The figure, with a legend naming every drive.
+
+    Raises
+    ------
+    ValueError
+        If ``labels`` does not have one entry per outcome.
+    """
+    if labels is None:
+        labels = [f"drive {k}: {o.reason.replace('_', ' ')}, {o.travelled:.1f} m"
+                  for k, o in enumerate(outcomes, start=1)]
+    elif isinstance(labels, str) or len(labels) != len(outcomes):
+        raise ValueError(f"plot_drive needs one label per outcome ({len(outcomes)}), "
+                         f"got {labels!r}")
     fig = Figure(figsize=(6, 6))
     ax = fig.add_subplot()
     draw_costmap(ax, costmap)
-    for outcome in outcomes:
+    for outcome, label in zip(outcomes, labels, strict=True):
         xy = outcome.trajectory
-        ax.plot(xy[:, 0], xy[:, 1], lw=2, label=outcome.reason)
+        ax.plot(xy[:, 0], xy[:, 1], lw=2, label=label)
         x, y, yaw = outcome.final_pose
         ax.arrow(x, y, 0.3 * np.cos(yaw), 0.3 * np.sin(yaw), width=0.04, color="tab:red",
                  length_includes_head=True)

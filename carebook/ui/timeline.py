@@ -8,6 +8,7 @@ so it can plot a live home or a saved episode.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 from matplotlib.axes import Axes
@@ -18,6 +19,36 @@ from carebook.home.person import PersonEvent
 from carebook.home.sensors import SensorEvent
 
 ON_VALUES = ("active", "open")
+#: Tick spacings [s] a reader can count in: seconds, minutes, hours, days.
+TICK_STEPS = (1, 2, 5, 10, 15, 30, 60, 120, 300, 600, 900, 1800,
+              3600, 7200, 10800, 21600, 43200, 86400)
+
+
+def time_ticks(start: float, end: float, most: int = 8) -> tuple[list[float], list[str]]:
+    """Tick positions and labels for a time axis from ``start`` to ``end`` [s].
+
+    Parameters
+    ----------
+    start, end
+        The axis limits, seconds since midnight of day 0.
+    most
+        The largest number of ticks wanted.
+
+    Returns
+    -------
+    ticks, labels
+        Ticks on whole multiples of the smallest step in :data:`TICK_STEPS` that gives at
+        most ``most`` ticks; labels are ``HH:MM`` when the step is whole minutes, else
+        ``HH:MM:SS`` (with ``+1d`` on later days), so no two ticks read the same.
+    """
+    span = max(end - start, 0.0)
+    step = next((s for s in TICK_STEPS if span / s < most), None)
+    if step is None:
+        step = TICK_STEPS[-1] * math.ceil(span / (TICK_STEPS[-1] * (most - 1)))
+    first, last = math.ceil(start / step - 1e-9), math.floor(end / step + 1e-9)
+    ticks = [float(k * step) for k in range(first, last + 1)]
+    labels = [format_time(t) if step % 60 else format_time(t)[:-3] for t in ticks]
+    return ticks, labels
 
 
 def sensor_intervals(events: Sequence[SensorEvent], end: float) -> dict[str, list[tuple]]:
@@ -57,7 +88,6 @@ def plot_sensor_timeline(events: Sequence[SensorEvent], start: float, end: float
     ax.set_yticks(range(len(names)), names)
     ax.set_ylim(-0.7, len(names) + (1.8 if shown else 0.0))
     ax.set_xlim(start, end)
-    ticks = [start + k * (end - start) / 6 for k in range(7)]
-    ax.set_xticks(ticks, [format_time(t)[-8:-3] for t in ticks])
+    ax.set_xticks(*time_ticks(start, end))
     ax.set_xlabel("simulated time")
     return ax
