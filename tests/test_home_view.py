@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import base64
 import re
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -151,3 +152,14 @@ def test_timeline_plots_sensor_periods(home: Home) -> None:
                               person_log=home.person.log)
     labels = [t.get_text() for t in ax.get_yticklabels()]
     assert "front_door_contact" in labels and "motion_hall" in labels
+
+
+def test_show_embeds_the_page_without_a_warning(home: Home) -> None:
+    view = HomeView(home)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        shown = view.show(height=300)
+    assert [str(w.message) for w in caught] == []
+    html = shown._repr_html_()
+    assert "<iframe srcdoc=" in html and "height:300px" in html
+    assert "MeshCat.Viewer" in html and '"' not in html.split('srcdoc="')[1].split('" style')[0]

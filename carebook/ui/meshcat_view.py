@@ -292,12 +292,17 @@ class HomeView:
         return write_text(path, self.static_html())
 
     def show(self, height: int = 450) -> object:
-        """The static scene as an IPython HTML object (an iframe; no server needed)."""
+        """The static scene as an IPython HTML object (an iframe; no server needed).
+
+        The iframe is wrapped in a ``<div>``: IPython warns "Consider using
+        IPython.display.IFrame instead" for bare iframe HTML, and ``IFrame`` cannot carry
+        the page inline (``srcdoc``).
+        """
         from IPython.display import HTML
 
         doc = self.static_html().replace("&", "&amp;").replace('"', "&quot;")
-        return HTML(f'<iframe srcdoc="{doc}" style="width:100%;height:{height}px;border:none">'
-                    "</iframe>")
+        return HTML(f'<div><iframe srcdoc="{doc}" '
+                    f'style="width:100%;height:{height}px;border:none"></iframe></div>')
 
     def jupyter_cell(self, height: int = 450) -> object:
         """The live viewer in a notebook cell (``live=True`` views only)."""
