@@ -109,6 +109,21 @@ class When:
 Formula = Union[Atom, Not, And, Or, OneOf, Unknown, Forall, When]  # noqa: UP007
 
 
+def subformulas(f: Formula) -> tuple[Formula, ...]:
+    """The formulas directly inside ``f``, in source order (none for an atom)."""
+    if isinstance(f, Not):
+        return (f.arg,)
+    if isinstance(f, Unknown):
+        return (f.atom,)
+    if isinstance(f, And | Or | OneOf):
+        return f.parts
+    if isinstance(f, Forall):
+        return (f.body,)
+    if isinstance(f, When):
+        return (f.condition, f.effect)
+    return ()
+
+
 @dataclass(frozen=True)
 class PredicateDecl:
     """A declared predicate with its typed parameters."""

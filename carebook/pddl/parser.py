@@ -32,6 +32,7 @@ from carebook.pddl.model import (
     Atom,
     Domain,
     Forall,
+    Formula,
     Not,
     OneOf,
     Or,
@@ -41,6 +42,7 @@ from carebook.pddl.model import (
     TypedName,
     Unknown,
     When,
+    subformulas,
 )
 from carebook.pddl.syntax_errors import syntax_error
 from carebook.pddl.writer import write_formula
@@ -249,6 +251,7 @@ def _parse(text: str, file: str, start: str) -> tuple[Any, Spots]:
             text = bytes(text).decode("utf-8")
         except UnicodeDecodeError as err:
             raise PddlError(f"not UTF-8 text: {err.reason}", file) from None
+    text = text.removeprefix("\ufeff")  # a byte-order mark (Notepad's UTF-8) is no text
     _current.file, _current.spots = file, Spots()
     spots = _current.spots
     try:
@@ -261,11 +264,27 @@ def _parse(text: str, file: str, start: str) -> tuple[Any, Spots]:
         _current.file, _current.spots = None, None
 
 
-def _checked(run: Any, file: str) -> None:
+def _checked(run: Any, file: str, formulas: list[Formula | None]) -> None:
+    """Run the checks; nesting too deep for them is an error at the deepest formula."""
     try:
         run()
     except RecursionError:
-        raise PddlError("formulas are nested too deeply to check", file) from None
+        depth, pos = _deepest(formulas)
+        raise PddlError(f"this formula is nested too deeply to check ({depth} levels)",
+                        file, pos.line if pos else None, pos.column if pos else None) from None
+
+
+def _deepest(formulas: list[Formula | None]) -> tuple[int, Pos | None]:
+    """The greatest nesting depth among ``formulas`` and where that formula starts."""
+    best, where = 0, None
+    for root in formulas:
+        stack = [(root, 1)] if root is not None else []
+        while stack:
+            f, depth = stack.pop()
+            if depth > best:
+                best, where = depth, root.pos
+            stack.extend((part, depth + 1) for part in subformulas(f))
+    return best, where
 
 
 # -- public API ------------------------------------------------------------------------
@@ -290,7 +309,8 @@ def parse_domain(text: str, file: str = "<string>", *, check: bool = True) -> Do
     """
     domain, spots = _parse(text, file, "domain")
     if check:
-        _checked(lambda: check_domain(domain, spots), file)
+        formulas = [f for a in domain.actions for f in (a.precondition, a.effect, a.observe)]
+        _checked(lambda: check_domain(domain, spots), file, formulas)
     return domain
 
 
@@ -304,7 +324,8 @@ def parse_problem(
     """
     problem, spots = _parse(text, file, "problem")
     if check:
-        _checked(lambda: check_problem(problem, domain, spots), file)
+        _checked(lambda: check_problem(problem, domain, spots), file,
+                 [*problem.init, problem.goal])
     return problem
 
 

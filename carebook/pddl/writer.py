@@ -52,30 +52,59 @@ def _typed(names: tuple[TypedName, ...] | list[TypedName]) -> str:
     return " ".join(_typed_groups(names))
 
 
-def _flat(f: Formula) -> str:
+def _pieces(f: Formula) -> list[str | Formula]:
+    """``f`` on one line as text with its subformulas left in place."""
     if isinstance(f, Atom):
-        return str(f)
+        return [str(f)]
     if isinstance(f, Not):
-        return f"(not {_flat(f.arg)})"
+        return ["(not ", f.arg, ")"]
     if isinstance(f, Unknown):
-        return f"(unknown {_flat(f.atom)})"
+        return ["(unknown ", f.atom, ")"]
     if isinstance(f, And | Or | OneOf):
-        return "(" + " ".join([_HEAD[type(f)], *(_flat(p) for p in f.parts)]) + ")"
+        out: list[str | Formula] = ["(" + _HEAD[type(f)]]
+        for part in f.parts:
+            out += [" ", part]
+        return [*out, ")"]
     if isinstance(f, Forall):
-        return f"(forall ({_typed(f.params)}) {_flat(f.body)})"
+        return [f"(forall ({_typed(f.params)}) ", f.body, ")"]
     if isinstance(f, When):
-        return f"(when {_flat(f.condition)} {_flat(f.effect)})"
+        return ["(when ", f.condition, " ", f.effect, ")"]
     raise TypeError(f"not a PDDL formula: {f!r}")
+
+
+def _flat(f: Formula, width: int | None = None) -> str | None:
+    """``f`` on one line, or None if that is wider than ``width``.
+
+    Iterative, so any depth of nesting can be written; with ``width`` it stops as soon
+    as the line is too wide, so trying a formula costs a line, not the whole formula.
+    """
+    out: list[str] = []
+    stack: list[str | Formula] = [f]
+    length = 0
+    while stack:
+        item = stack.pop()
+        if isinstance(item, str):
+            out.append(item)
+            length += len(item)
+            if width is not None and length > width:
+                return None
+        else:
+            stack.extend(reversed(_pieces(item)))
+    return "".join(out)
 
 
 def write_formula(f: Formula, indent: int = 0) -> str:
     """Write ``f``; a formula wider than the page breaks over indented lines.
 
     ``indent`` is the column where the formula starts (continuation lines are indented
-    from it); the first line itself is not indented.
+    from it); the first line itself is not indented.  A formula that starts past the
+    page width (nested some 40 levels deep) is written on one line: indenting further
+    would only add blanks, and breaking stays shallow whatever the depth.
     """
-    flat = _flat(f)
-    if indent + len(flat) <= _WIDTH or isinstance(f, Atom):
+    if isinstance(f, Atom | Unknown) or indent >= _WIDTH:
+        return str(_flat(f))
+    flat = _flat(f, _WIDTH - indent)
+    if flat is not None:
         return flat
     pad = " " * (indent + len(_STEP))
     if isinstance(f, And | Or | OneOf):
@@ -83,8 +112,6 @@ def write_formula(f: Formula, indent: int = 0) -> str:
         return "(" + _HEAD[type(f)] + "\n" + "\n".join(parts) + ")"
     if isinstance(f, Not):
         return "(not " + write_formula(f.arg, indent + 5) + ")"
-    if isinstance(f, Unknown):
-        return flat
     if isinstance(f, Forall):
         body = write_formula(f.body, len(pad))
         return f"(forall ({_typed(f.params)})\n{pad}{body})"

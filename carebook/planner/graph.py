@@ -49,10 +49,11 @@ class PlanNode:
         return [(None, self.next or GOAL)]
 
     def to_json(self) -> dict[str, str]:
+        """The node as the JSON schema has it; a missing successor is written ``"goal"``."""
         if self.is_sensing:
             return {"action": self.action, "observe": str(self.observe),
-                    "true": str(self.true), "false": str(self.false)}
-        return {"action": self.action, "next": str(self.next)}
+                    "true": self.true or GOAL, "false": self.false or GOAL}
+        return {"action": self.action, "next": self.next or GOAL}
 
 
 @dataclass

@@ -166,6 +166,8 @@ class _Grounder:
         self.known_true: set[str] = set()
         self.uncertain: set[str] = set()
         self.constraints: list[tuple[str, tuple[Formula, ...]]] = []
+        known_false: set[str] = set()
+        in_clauses: set[str] = set()
         for fact in problem.init:
             if isinstance(fact, Atom):
                 self.known_true.add(_atom_key(fact.predicate, fact.args))
@@ -174,11 +176,14 @@ class _Grounder:
             elif isinstance(fact, OneOf | Or):
                 kind = "oneof" if isinstance(fact, OneOf) else "or"
                 self.constraints.append((kind, fact.parts))
-                for part in fact.parts:
-                    for atom in _formula_atoms(part):
-                        self.uncertain.add(_atom_key(atom.predicate, atom.args))
-            elif isinstance(fact, Not):
-                continue  # closed world: a negated init fact is simply not true
+                in_clauses.update(_atom_key(a.predicate, a.args)
+                                  for part in fact.parts for a in _formula_atoms(part))
+            elif isinstance(fact, Not) and isinstance(fact.arg, Atom):
+                known_false.add(_atom_key(fact.arg.predicate, fact.arg.args))
+        # a clause makes its atoms uncertain unless :init states them: a known literal
+        # stays known and the clause prunes the worlds (Contingent-FF: the initial
+        # worlds are the states consistent with the known literals and every clause)
+        self.uncertain |= in_clauses - self.known_true - known_false
         self.atom_index: dict[str, int] = {}
         self.atoms: list[str] = []
         self.static_facts = StaticFacts.of(self.effect_predicates, self.known_true,

@@ -156,13 +156,16 @@ def as_plain(graph: PlanGraph, domain: Domain, wording: Wording | None = None) -
                 continue
             branches = [(value, child, simple(child)) for value, child in node.successors()]
             branches.sort(key=lambda b: b[2] is None)  # inline branches first
+            last = branches[-1][1] if branches[-1][2] is None else None
             rest = None
             for value, child, inline in branches:
                 when = words.observation(str(node.observe), bool(value), domain)
                 if inline is not None:
                     told = " ".join([*inline, "Done."]) if inline else "Done."
                     lines.append(f"{pad}   If {when}: {told[:1].lower() + told[1:]}")
-                elif rest is None and branches[-1][1] == child:
+                elif child in numbered:  # told already, maybe in a sibling's sub-steps
+                    lines.append(f"{pad}   If {when}: go on as in step {numbered[child]}.")
+                elif child == last:  # the numbered list goes on with it
                     lines.append(f"{pad}   If {when}: go on with step {prefix}{count + 1}.")
                     rest = child
                 else:
