@@ -14,7 +14,10 @@ from carebook.knowledge.store import ProtocolStore
 pytest.importorskip("ipywidgets")
 pytest.importorskip("matplotlib")
 
+from matplotlib.colors import to_hex
+
 from carebook.ui.plan_diff import draw_customisation, save_customisation_figure
+from carebook.ui.plan_figure import ADDED_COLOUR
 from carebook.ui.questionnaire_form import QuestionnaireForm
 
 
@@ -79,10 +82,24 @@ def test_drawing_highlights_the_added_steps(tmp_path):
     form = QuestionnaireForm("medication")
     form.fill(find_bottle="yes")
     result = form.submit()
+    added = {result.graph.nodes[node_id].action for node_id in result.diff.added}
+    assert added == {"find_bottle_success bottle mediciness", "show_bottle bottle bottle",
+                     "report_bottle bottle bottle"}
     figure = draw_customisation(result)
     assert len(figure.axes) == 2
+    baseline_axes, customised_axes = figure.axes
+
+    def green_steps(ax) -> set[str]:
+        return {text.get_text().split("\n? ")[0].replace("\n", " ")
+                for text in ax.texts if text.get_bbox_patch() is not None
+                and to_hex(text.get_bbox_patch().get_facecolor()) == ADDED_COLOUR}
+
+    # exactly the added steps are green; the steps the baseline already had are not
+    assert green_steps(customised_axes) == {a.replace("_", " ") for a in added}
+    assert green_steps(baseline_axes) == set()
     path = save_customisation_figure(result, tmp_path / "fig6.svg")
-    assert "#9be39b" in path.read_text(encoding="utf-8")  # the green of added steps
+    svg = path.read_text(encoding="utf-8")
+    assert svg.count(f"fill: {ADDED_COLOUR}") == len(added) == 3  # one green box each
 
 
 def test_knowledge_imports_without_widgets_or_matplotlib():

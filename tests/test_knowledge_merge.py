@@ -12,7 +12,7 @@ from carebook.knowledge.sentences import parse_sentence
 from carebook.knowledge.template import PLACEHOLDERS, fill_template
 from carebook.knowledge.vocabulary import load_vocabulary
 from carebook.knowledge.wildcard import build_plugin
-from carebook.pddl import PddlError, parse_domain
+from carebook.pddl import Atom, PddlError, PredicateDecl, TypedName, parse_domain
 
 
 def _template(name="template.pddl"):
@@ -62,11 +62,16 @@ def medication_plugin(medication):
     return build_plugin(ins, vocabulary, domain, problem)
 
 
-def test_plugin_is_self_contained_like_fig_9r(medication_plugin):
+def test_plugin_is_self_contained_like_fig_9r(medication, medication_plugin):
+    base, _ = medication
     text = medication_plugin.text
     again = parse_domain(text)  # declares every predicate and type it uses
     assert again == medication_plugin.domain
-    assert again.predicate("is_off") is not None and again.predicate("is_safe") is not None
+    # it restates the protocol's own declarations, parameters and types included
+    assert again.predicate("is_off") == PredicateDecl("is_off", (TypedName("?ss", "sensor"),))
+    assert again.predicate("is_safe") == PredicateDecl("is_safe", ())
+    assert again.predicate("is_off") == base.predicate("is_off")
+    assert again.predicate("is_safe") == base.predicate("is_safe")
 
 
 def test_merge_unifies_identical_declarations_and_is_idempotent(medication,
@@ -105,5 +110,7 @@ def test_clashing_action_names_are_renamed_pairwise(medication):
         "notify": "notify_2",
         "search_and_approach_person_success": "search_and_approach_person_2_success",
         "search_and_approach_person_fail": "search_and_approach_person_2_fail"}
-    assert merged.action("notify_2").effect is not None
-    assert merged.action("notify").parameters == base.action("notify").parameters
+    # the renamed action keeps the plug-in's body, the protocol's keeps its own
+    renamed = merged.action("notify_2")
+    assert (renamed.parameters, renamed.precondition, renamed.effect) == ((), Atom("a"), Atom("b"))
+    assert merged.action("notify") == base.action("notify")

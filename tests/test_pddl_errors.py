@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 
 from carebook.pddl import (
     Action,
+    And,
     Atom,
     Domain,
     PddlError,
@@ -290,7 +291,8 @@ def test_action_errors(action: str, message: str) -> None:
 def test_subtypes_are_accepted_where_a_parent_type_is_expected() -> None:
     domain = parse_domain(DOMAIN.format(
         "(:action a :parameters (?r - room) :effect (and (at ?r) (at kitchen)))"))
-    assert domain.action("a").effect is not None
+    assert domain.action("a").effect == And((Atom("at", ("?r",)), Atom("at", ("kitchen",))))
+    assert domain.action("a").parameters == (TypedName("?r", "room"),)
 
 
 @pytest.mark.parametrize(("head", "message"), [

@@ -8,12 +8,12 @@ from __future__ import annotations
 
 import json
 import random
-import time
 
 import pytest
 
 from carebook.pddl import parse_domain, parse_problem
-from carebook.planner import PlanGraph, PlanNode, ground, validate
+from carebook.planner import PlanGraph, PlanNode, ground, validate, worlds
+from carebook.planner.grounding import GroundTask
 from carebook.planner.validate import count_initial_worlds
 
 DOMAIN = parse_domain("""(define (domain d) (:predicates (p) (q) (g))
@@ -61,7 +61,7 @@ def test_both_methods_report_the_same_number_of_worlds():
     assert counts == {"worlds": 3, "beliefs": 3, "auto": 3}
 
 
-def test_auto_counts_unknowns_only_conditional_effects_read():
+def test_auto_counts_unknowns_only_conditional_effects_read(monkeypatch):
     # 18 unknowns read only by when-effects: 2**18 worlds, too many to run one by one
     n = 18
     domain = parse_domain(
@@ -71,11 +71,24 @@ def test_auto_counts_unknowns_only_conditional_effects_read():
     task = parse_problem("(define (problem x) (:domain d) (:init "
                          + " ".join(f"(unknown (u{i}))" for i in range(n))
                          + ") (:goal (g)))", domain=domain)
-    start = time.perf_counter()
+
+    def no_listing(_task):
+        raise AssertionError("the 2**18 initial worlds were listed one by one")
+
+    listed = []  # the factored belief lists each independent group's worlds only
+    enumerate_group = worlds.initial_worlds_of
+
+    def counting(*args):
+        group = list(enumerate_group(*args))
+        listed.extend(group)
+        return iter(group)
+
+    monkeypatch.setattr(GroundTask, "initial_worlds", property(no_listing))
+    monkeypatch.setattr(worlds, "initial_worlds_of", counting)
     verdict = validate(one_step("a"), domain, task)
     assert verdict.valid and verdict.worlds == 2 ** n
     assert verdict.method == "beliefs"
-    assert time.perf_counter() - start < 2.0
+    assert len(listed) <= 2 * n  # two worlds per unknown, not 2**n
 
 
 def test_counting_agrees_with_enumerating_on_random_clauses():

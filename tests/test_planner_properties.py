@@ -8,6 +8,7 @@ is exactly the set of explicit worlds, projected on what is tracked.
 from __future__ import annotations
 
 import itertools
+import math
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -81,6 +82,9 @@ def parsed(texts: tuple[str, str]):
     return domain, parse_problem(texts[1], domain=domain)
 
 
+# No clock: only the (deterministic) number of expanded belief states may end a search.
+# These problems need at most a dozen; a thousand leaves room, so "timeout" is a bug.
+LIMITS = PlannerOptions(time_limit=math.inf, node_limit=1000)
 SETTINGS = settings(max_examples=150, deadline=None, derandomize=True,
                     suppress_health_check=[HealthCheck.too_slow])
 
@@ -89,13 +93,13 @@ SETTINGS = settings(max_examples=150, deadline=None, derandomize=True,
 @given(problems())
 def test_plans_are_valid_and_no_plan_means_none_exists(texts):
     domain, problem = parsed(texts)
-    graph = plan(domain, problem, PlannerOptions(time_limit=5))
-    assert graph.status != "timeout"
+    graph = plan(domain, problem, LIMITS)
+    assert graph.status != "timeout", graph.reason
     if graph.solved:
         assert validate(graph, domain, problem, method="worlds"), graph.to_json()
         assert validate(graph, domain, problem, method="beliefs")
-    reference = reference_plan(domain, problem, PlannerOptions(time_limit=5))
-    assert reference.status != "timeout"
+    reference = reference_plan(domain, problem, LIMITS)
+    assert reference.status != "timeout", reference.reason
     assert graph.solved == reference.solved, (graph.reason, reference.reason)
 
 

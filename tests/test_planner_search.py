@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 
 import pytest
@@ -78,7 +79,7 @@ def test_conditional_effects_apply_per_world():
                          ).replace(
         "(oneof (person_in r0) (person_in r1))",
         "(oneof (person_in r0) (person_in r1) (person_in hall))")
-    graph, domain, problem = solve(text, time_limit=5)
+    graph, domain, problem = solve(text, time_limit=math.inf, node_limit=1000)  # no clock
     assert graph.solved
     assert validate(graph, domain, problem)
     # the lamp makes it bright only in the world where the person is in the hall, so
