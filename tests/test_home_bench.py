@@ -10,19 +10,49 @@ import sys
 
 import pytest
 
+from carebook.bench import home as bench_home
 from carebook.cli import main
+from carebook.home import HomeOptions
 from carebook.home.bullet import quiet_fds
 
 CLI = "import sys; from carebook.cli import main; sys.exit(main(sys.argv[1:]))"
 
 
-def test_bench_home_reports_its_figures(capsys: pytest.CaptureFixture) -> None:
+class TickingClock:
+    """A stand-in for ``time`` whose ``perf_counter`` moves on ``tick`` seconds per call:
+    every timed stretch of the benchmark then lasts exactly one tick, so each figure has
+    a known value in its own unit."""
+
+    def __init__(self, tick: float) -> None:
+        self.tick, self.calls = tick, 0
+
+    def perf_counter(self) -> float:
+        self.calls += 1
+        return self.calls * self.tick
+
+
+@pytest.mark.parametrize(("tick", "meets"), [(0.25, False), (0.001, True)])
+def test_bench_home_reports_its_figures(capsys: pytest.CaptureFixture,
+                                        monkeypatch: pytest.MonkeyPatch,
+                                        tick: float, meets: bool) -> None:
+    clock = TickingClock(tick)
+    monkeypatch.setattr(bench_home, "time", clock)
     assert main(["bench", "home", "--json", "--seed", "1", "--steps", "50"]) == 0
     figures = json.loads(capsys.readouterr().out)
-    assert set(figures["build_s"]) == {"default", "apartment"}
-    for key in ("steps_per_s", "camera_frame_ms", "laser_scan_ms", "evening_4h_s"):
-        assert figures[key] > 0
-    assert isinstance(figures["meets_targets"], bool)
+    assert clock.calls > 0
+    assert figures["seed"] == 1
+    assert figures["build_s"] == {"default": pytest.approx(tick), "apartment": pytest.approx(tick)}
+    assert figures["steps_per_s"] == pytest.approx(50 / tick)  # 50 steps in one tick
+    assert figures["sim_seconds_per_s"] == pytest.approx(50 * HomeOptions().dt / tick)
+    assert figures["camera_frame_ms"] == pytest.approx(1000 * tick)  # milliseconds
+    assert figures["laser_scan_ms"] == pytest.approx(1000 * tick)
+    assert figures["evening_4h_s"] == pytest.approx(tick)  # seconds, the whole evening
+    assert figures["person_walks"] >= 1
+    assert figures["evening_events"] > 0  # four hours of a late-stage evening
+    # the documented targets: every build within 1 s and at least 1,000 steps a second
+    assert figures["meets_targets"] is meets
+    assert figures["meets_targets"] is (max(figures["build_s"].values()) <= 1.0
+                                        and figures["steps_per_s"] >= 1000)
 
 
 def test_bench_home_json_is_all_that_is_printed() -> None:
@@ -31,7 +61,11 @@ def test_bench_home_json_is_all_that_is_printed() -> None:
                           capture_output=True, text=True, env=env, timeout=120, check=False)
     assert proc.returncode == 0, proc.stderr
     figures = json.loads(proc.stdout)  # the whole of stdout, not a prefix of it
-    assert figures["seed"] == 0 and "steps_per_s" in figures
+    assert figures["seed"] == 0 and figures["steps_per_s"] > 0
+    assert figures["sim_seconds_per_s"] == pytest.approx(figures["steps_per_s"]
+                                                         * HomeOptions().dt)
+    assert figures["meets_targets"] is (max(figures["build_s"].values()) <= 1.0
+                                        and figures["steps_per_s"] >= 1000)
     assert "pybullet build time" not in proc.stdout + proc.stderr
 
 

@@ -20,12 +20,23 @@ def _walk_to_kitchen(home: Home) -> None:
 def test_motion_sensors_report_active_then_inactive() -> None:
     with Home("default", seed=0, start="10:00", script="quiet_evening") as home:
         t0 = home.clock.now
-        _walk_to_kitchen(home)
+        home.person.intentions.clear()
+        home.person.start("visit:medication_spot")
+        last_motion = None  # the last step at which the person was still walking
+        while home.clock.now < t0 + 60:
+            home.step()
+            if home.person.moving:
+                last_motion = home.clock.now
+        assert last_motion is not None and last_motion < t0 + 30
         kitchen = home.hub.events_since(t0, "motion_kitchen")
         assert [e.value for e in kitchen] == ["active", "inactive"]
         timeout = home.options.sensors.motion_timeout
-        arrived = home.hub.events_since(t0, "motion_medication")[0].time
-        assert kitchen[1].time - arrived >= timeout - 1.0
+        # a PIR sensor turns inactive exactly its timeout after the last motion it saw
+        # (the person stopped at the medication spot, in the kitchen)
+        assert kitchen[1].time == pytest.approx(last_motion + timeout, abs=1e-6)
+        medication = home.hub.events_since(t0, "motion_medication")
+        assert [e.value for e in medication] == ["active", "inactive"]
+        assert medication[1].time == pytest.approx(last_motion + timeout, abs=1e-6)
         assert all(e.received == e.time for e in home.hub.events)
         assert home.hub.state("motion_kitchen") == "inactive"
         assert home.hub.state("motion_bedroom") == "inactive"

@@ -22,9 +22,24 @@ def test_bench_navigation_reports_its_figures(capsys: pytest.CaptureFixture) -> 
         assert kind["costs_equal"] is True
         assert kind["insertions"] == 3
         assert kind["dstar_lite_ms"] > 0 and kind["astar_ms"] > 0
+        assert kind["ratio"] == pytest.approx(kind["astar_ms"] / kind["dstar_lite_ms"])
+        for planner in ("dstar_lite_expanded", "astar_expanded"):
+            assert kind[planner] == int(kind[planner]) and kind[planner] >= 1  # cells
+    assert figures["first_plan_total_s"] == pytest.approx(figures["graph_build_s"]
+                                                          + figures["first_plan_s"])
+    rows, cols = figures["grid"]
+    assert rows > 50 and cols > 50  # the default home at 5 cm
+    # a blob only raises costs, so A* from the route's start goes at least as far as the
+    # route; each step on it costs at most 1414 units × the dearest free cell (2) and A*
+    # expands every cell of its path
+    cells_at_least = figures["route_m"] / 0.05 * 1000 / (1414 * 2)
+    assert cells_at_least > 20
+    for kind in ("blob", "blob_anywhere"):
+        assert replanning[kind]["astar_expanded"] >= cells_at_least
     blob = replanning["blob"]
     assert blob["dstar_lite_expanded"] < blob["astar_expanded"]
     for layout in ("default", "apartment"):
         success = figures["success"][layout]
         assert success["pairs"] == 2
         assert sum(success["outcomes"].values()) == 2
+        assert success["succeeded"] == success["outcomes"].get("succeeded", 0) / 2

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
@@ -187,3 +188,77 @@ def test_release_spot_avoids_the_objects_on_the_table():
     spot = largest_clear_spot(table, cup)
     assert np.min(np.hypot(*(cup - spot).T)) >= 0.24
     assert 0.0 < spot[1] < 0.6
+
+
+@pytest.mark.parametrize(
+    ("v0", "w0"),
+    [(0.0, 0.0), (0.25, 0.0), (0.5, 0.9), (0.02, -1.0), (0.3, -0.4), (0.45, 0.15)],
+)
+def test_dynamic_window_holds_what_one_period_of_acceleration_reaches(v0, w0):
+    """SpanVelocityGrid: only velocities reachable from (v0, ω0) within one period, inside
+    the velocity limits, and the current velocity (clipped to the limits) is among them."""
+    o = dwa.DwaOptions()
+    v, w = dwa.dynamic_window(v0, w0, o)
+    eps = 1e-9
+    assert len(v) == o.v_samples and len(w) == o.w_samples
+    assert np.all(np.abs(v - v0) <= o.max_accel * o.period + eps)
+    assert np.all((v >= o.min_speed - eps) & (v <= o.max_speed + eps))
+    assert np.all(np.abs(w - w0) <= o.max_yaw_accel * o.period + eps)
+    assert np.all(np.abs(w) <= o.max_yaw_rate + eps)
+    v_now = min(max(v0, o.min_speed), o.max_speed)
+    w_now = min(max(w0, -o.max_yaw_rate), o.max_yaw_rate)
+    assert v.min() - eps <= v_now <= v.max() + eps
+    assert w.min() - eps <= w_now <= w.max() + eps
+    # the window spans everything reachable: its edges are the reachable limits
+    assert v.min() == pytest.approx(max(o.min_speed, v0 - o.max_accel * o.period))
+    assert v.max() == pytest.approx(min(o.max_speed, v0 + o.max_accel * o.period))
+    assert w.min() == pytest.approx(max(-o.max_yaw_rate, w0 - o.max_yaw_accel * o.period))
+    assert w.max() == pytest.approx(min(o.max_yaw_rate, w0 + o.max_yaw_accel * o.period))
+
+
+def _release_clearance(table: np.ndarray, objects: np.ndarray, points: np.ndarray,
+                       margin: float) -> tuple[np.ndarray, np.ndarray]:
+    """Distance of each point to the table's edges (inside: positive) and its clearance:
+    the smaller of that distance less the margin and the distance to the nearest object."""
+    start, end = table, np.roll(table, -1, axis=0)
+    edge = end - start
+    rel = points[:, None, :] - start[None, :, :]
+    inside = (edge[None, :, 0] * rel[..., 1] - edge[None, :, 1] * rel[..., 0]) / np.hypot(
+        edge[:, 0], edge[:, 1])
+    to_edges = inside.min(axis=1)
+    to_objects = np.min(np.hypot(*(points[:, None, :] - objects[None, :, :]).transpose(2, 0, 1)),
+                        axis=1)
+    return to_edges, np.minimum(to_edges - margin, to_objects)
+
+
+def _rotated(points: np.ndarray, angle: float, about=(0.0, 0.0)) -> np.ndarray:
+    c, s = math.cos(angle), math.sin(angle)
+    return (np.asarray(points) - about) @ np.array([[c, s], [-s, c]]) + about
+
+
+TABLE = np.array([[0.0, 0.0], [1.2, 0.0], [1.2, 0.8], [0.0, 0.8]])
+
+
+@pytest.mark.parametrize(
+    ("table", "objects"),
+    [
+        (TABLE, np.array([[0.6, 0.4], [0.62, 0.42]])),  # a cup in the middle of the table
+        (TABLE, np.array([[0.3, 0.3], [0.9, 0.5], [0.6, 0.15]])),  # three things on it
+        (TABLE, np.array([[1.0, 0.6], [0.2, 0.6], [0.2, 0.2]])),  # three corners taken
+        (_rotated(TABLE, 0.6), _rotated(np.array([[0.45, 0.4], [0.5, 0.45]]), 0.6)),
+    ],
+)
+def test_release_spot_is_the_centre_of_the_largest_clear_part_of_the_table(table, objects):
+    """§4.1.1: the object is released where it is farthest from what already stands on the
+    table and from its edges — as clear as the best point of the table, found here on a
+    grid four times finer than the one the function searches."""
+    margin, step = 0.05, 0.02
+    spot = largest_clear_spot(table, objects, margin=margin, step=step)
+    lo, hi = table.min(axis=0), table.max(axis=0)
+    fine = np.stack(np.meshgrid(np.arange(lo[0], hi[0], 0.005), np.arange(lo[1], hi[1], 0.005)),
+                    -1).reshape(-1, 2)
+    best = _release_clearance(table, objects, fine, margin)[1].max()
+    to_edges, clearance = _release_clearance(table, objects, spot[None, :], margin)
+    assert to_edges[0] >= margin - 1e-9  # on the table, the margin kept from its edges
+    assert clearance[0] >= best - step / math.sqrt(2)  # no more than the search grid's error
+    assert best > 0.15  # the layouts leave room: a poor spot could not pass the line above

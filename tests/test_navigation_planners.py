@@ -125,6 +125,24 @@ def test_repair_in_the_default_home_matches_astar_after_sensing_a_blob():
     assert not set(repaired.cells) & set(np.flatnonzero(np.isinf(costmap.cost)).tolist())
 
 
+@pytest.mark.parametrize(
+    ("start", "goal"), [((0, 0), (39, 39)), ((0, 0), (39, 10)), ((20, 0), (20, 39)),
+                        ((39, 0), (0, 39)), ((3, 30), (36, 2))],
+)
+def test_astar_on_an_open_floor_expands_little_more_than_its_path(start, goal):
+    """The octile heuristic is what makes A* cheaper than Dijkstra: on an open floor it
+    heads straight for the goal, while a blind search expands every cell closer to the
+    start than the goal is — most of the room."""
+    graph = GridGraph(np.ones((40, 40)))
+    path = astar(graph, graph.cell_id(*start), graph.cell_id(*goal))
+    assert path is not None
+    octile = 1000.0 * max(abs(goal[0] - start[0]), abs(goal[1] - start[1])) + 414.0 * min(
+        abs(goal[0] - start[0]), abs(goal[1] - start[1]))
+    assert path.cost == octile  # the straight octile route: nothing stands in the way
+    assert len(path.cells) <= path.expanded <= 2 * len(path.cells)
+    assert path.expanded < graph.size // 8
+
+
 def test_graph_rejects_costs_below_one():
     with pytest.raises(ValueError, match=">= 1"):
         GridGraph(np.zeros((2, 2)))
