@@ -69,3 +69,23 @@ def test_solved_and_unsolved_are_not_the_same_plan():
         unsolved = PlanGraph(status, reason="no plan")
         assert not plan.same_plan(unsolved) and not unsolved.same_plan(plan)
     assert PlanGraph("unsolvable").same_plan(PlanGraph("unsolvable", reason="other words"))
+
+
+def test_a_shared_step_is_the_same_plan_as_the_step_written_out_per_branch():
+    """Both branches end with the same call: once as one shared node, once as two copies."""
+    shared = PlanGraph("solved", "look", {
+        "look": PlanNode("look", "look r0", observe="person_in r0", true="greet", false="wait"),
+        "greet": PlanNode("greet", "greet r0", next="call"),
+        "wait": PlanNode("wait", "wait r0", next="call"),
+        "call": PlanNode("call", "call r0", next="goal"),
+    })
+    written_out = PlanGraph("solved", "look", {
+        "look": PlanNode("look", "look r0", observe="person_in r0", true="greet", false="wait"),
+        "greet": PlanNode("greet", "greet r0", next="call_a"),
+        "wait": PlanNode("wait", "wait r0", next="call_b"),
+        "call_a": PlanNode("call_a", "call r0", next="goal"),
+        "call_b": PlanNode("call_b", "call r0", next="goal"),
+    })
+    assert shared.same_plan(written_out) and written_out.same_plan(shared)
+    written_out.nodes["call_b"] = PlanNode("call_b", "notify r0", next="goal")
+    assert not shared.same_plan(written_out) and not written_out.same_plan(shared)

@@ -163,17 +163,20 @@ class PlanGraph:
         return cls(data["status"], data.get("root"), nodes, float(data.get("seconds", 0.0)))
 
     def same_plan(self, other: PlanGraph) -> bool:
-        """True if both graphs describe the same plan (node ids may differ)."""
+        """True if both graphs describe the same plan: the same actions and branches
+        from the root, whatever the node ids and whether a step is shared by several
+        branches or written out once per branch (a bisimulation, so it is symmetric).
+        """
         if self.status != other.status:
             return False
-        mapping: dict[str, str] = {}
+        paired: set[tuple[str, str]] = set()
 
         def match(a: str | None, b: str | None) -> bool:
             if a == GOAL or b == GOAL or a is None or b is None:
                 return a == b
-            if a in mapping:
-                return mapping[a] == b
-            mapping[a] = b
+            if (a, b) in paired:
+                return True  # already matched, or being matched further up this branch
+            paired.add((a, b))
             x, y = self.nodes[a], other.nodes[b]
             if (x.action, x.observe) != (y.action, y.observe):
                 return False
