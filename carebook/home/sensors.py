@@ -229,8 +229,9 @@ class Hub:
             if t > until:
                 break
             self._done.add((id(fault), t))
-            if self._shown(sensor_id, t) != self._sent[sensor_id][1]:
-                self._queue(t, sensor_id, self._shown(sensor_id, t))
+            shown = self._shown(sensor_id, t)
+            if shown != self._sent[sensor_id][1]:
+                self._queue(t, sensor_id, shown)
 
     def deliver(self, now: float) -> list[SensorEvent]:
         """Deliver every event received by ``now``: log it, update state, notify."""
@@ -257,7 +258,8 @@ class Hub:
     def next_fault_change(self, now: float) -> float:
         """When a :class:`Stuck` fault next starts or ends [s] (``inf``: never); ``now``
         if one is due and not yet applied."""
-        return max(now, self._boundaries()[0][0]) if self._boundaries() else np.inf
+        boundaries = self._boundaries()
+        return max(now, boundaries[0][0]) if boundaries else np.inf
 
     # -- faults -----------------------------------------------------------------------
     def inject(self, fault: Fault) -> Fault:

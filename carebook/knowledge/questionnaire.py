@@ -93,11 +93,16 @@ class Questionnaire:
         out = self.defaults()
         for key, value in answers.items():
             if not isinstance(key, str) or key not in self.ids:
-                close = difflib.get_close_matches(str(key), self.ids, n=1)
-                raise AnswerError(str(key)[:40], "there is no such question", None, self.ids,
-                                  close[0] if close else None)
+                raise self.unknown_question(key)
             out[key] = self._answer(self.question(key), value)
         return out
+
+    def unknown_question(self, key: object) -> AnswerError:
+        """The error for an answer to a question this questionnaire does not have,
+        suggesting the closest id."""
+        close = difflib.get_close_matches(str(key), self.ids, n=1)
+        return AnswerError(str(key)[:40], "there is no such question", None, self.ids,
+                           close[0] if close else None)
 
     def _answer(self, question: Question, value: object) -> Any:
         if question.kind == "yes_no":

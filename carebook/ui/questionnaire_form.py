@@ -15,7 +15,6 @@ are built only when :attr:`widget` is first used.
 
 from __future__ import annotations
 
-import difflib
 import html
 from typing import Any
 
@@ -78,9 +77,7 @@ class QuestionnaireForm:
             del self.errors[stale]  # a mistyped id is told once, by the fill that gave it
         for key, value in {**(answers or {}), **more}.items():
             if key not in ids:
-                close = difflib.get_close_matches(str(key), ids, n=1)
-                self.errors[key] = str(AnswerError(key, "there is no such question", None,
-                                                   ids, close[0] if close else None))
+                self.errors[key] = str(self.questionnaire.unknown_question(key))
                 continue
             self.answers[key] = value
             self._check(self.questionnaire.question(key))
