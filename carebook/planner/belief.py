@@ -32,8 +32,8 @@ import time
 from dataclasses import dataclass
 
 from carebook.planner.grounding import (
-    CLOCK_EVERY,
     Condition,
+    Countdown,
     GroundAction,
     GroundTask,
     holds,
@@ -85,8 +85,8 @@ class BeliefSpace:
 
     def __init__(self, task: GroundTask, deadline: float | None = None) -> None:
         self.task = task
-        self.deadline = deadline
-        self._until_clock = 1  # the first step looks at the clock, then every CLOCK_EVERY
+        self._tick = Countdown(deadline, lambda: BeliefSpaceTimeoutError(
+            "building the belief space passed the deadline"), time.perf_counter).tick
         actions = task.actions
         self.goal_mask = atom_mask(task.goal)
         self.goal_literals = literal_masks(task.goal)
@@ -185,13 +185,6 @@ class BeliefSpace:
         result = (tracked | self.goal_mask, tuple(sorted(relevant)))
         self._relevance[reached] = result
         return result
-
-    def _tick(self) -> None:
-        self._until_clock -= 1
-        if not self._until_clock:
-            self._until_clock = CLOCK_EVERY
-            if self.deadline is not None and time.perf_counter() > self.deadline:
-                raise BeliefSpaceTimeoutError("building the belief space passed the deadline")
 
     def reached_for_good(self, and_mask: int, or_mask: int) -> int:
         """Goal literals that hold in every world and that no action can undo."""

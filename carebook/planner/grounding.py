@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import itertools
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 from carebook.pddl import (
@@ -39,6 +39,24 @@ from carebook.planner.binding import StaticFacts, effect_atoms, pruned_bindings
 Condition = tuple
 #: bindings instantiated between two looks at the clock (a look costs about one binding)
 CLOCK_EVERY = 4096
+
+
+class Countdown:
+    """A cheap deadline for long loops: :meth:`tick` once per step reads the clock at the
+    first step and then every :data:`CLOCK_EVERY` steps, and raises ``timeout()`` once
+    ``now()`` is past ``deadline`` (``None``: never)."""
+
+    def __init__(self, deadline: float | None, timeout: Callable[[], Exception],
+                 now: Callable[[], float]) -> None:
+        self.deadline, self.timeout, self.now = deadline, timeout, now
+        self._until_clock = 1
+
+    def tick(self) -> None:
+        self._until_clock -= 1
+        if not self._until_clock:
+            self._until_clock = CLOCK_EVERY
+            if self.deadline is not None and self.now() > self.deadline:
+                raise self.timeout()
 
 
 class GroundingTimeoutError(Exception):
@@ -155,10 +173,11 @@ class _Grounder:
 
     def __init__(self, domain: Domain, problem: Problem,
                  deadline: float | None = None) -> None:
-        self.deadline = deadline
-        self._until_clock = 1  # the first binding looks at the clock, then every CLOCK_EVERY
         self.domain = domain
         self.problem = problem
+        self._tick = Countdown(deadline, lambda: GroundingTimeoutError(
+            f"grounding {domain.name}/{problem.name} passed the deadline"),
+            time.perf_counter).tick
         self.objects_of = domain.objects_by_type(problem.objects)
         self.effect_predicates = {
             atom.predicate for action in domain.actions for atom in effect_atoms(action.effect)
@@ -215,16 +234,6 @@ class _Grounder:
         return pruned_bindings(schema.parameters, schema.precondition, self.objects_of,
                                self.static_facts, self._tick)
 
-    def _tick(self) -> None:
-        self._until_clock -= 1
-        if not self._until_clock:
-            self._look_at_clock()
-
-    def _look_at_clock(self) -> None:
-        self._until_clock = CLOCK_EVERY
-        if self.deadline is not None and time.perf_counter() > self.deadline:
-            raise GroundingTimeoutError(f"grounding {self.domain.name}/{self.problem.name} "
-                                   "passed the deadline")
 
     # -- conditions -----------------------------------------------------------------
     def condition(self, formula: Formula | None, binding: dict[str, str]) -> Condition:
