@@ -37,6 +37,7 @@ from carebook.knowledge.vocabulary import SLUG
 from carebook.pddl import Domain, parse_domain, write_domain, write_problem
 from carebook.planner import PlanGraph
 from carebook.planner.wording import Wording
+from carebook.text_files import read_text
 
 Clock = Callable[[], datetime]
 _VERSION = re.compile(r"v(\d{4,})\Z")
@@ -250,16 +251,10 @@ def _damaged(path: Path, what: str) -> StoreError:
 
 def _text(path: Path) -> str:
     """A version file's text; a missing file means the folder was changed from outside."""
-    try:
-        return path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise _damaged(path, f"the file is missing (carebook writes whole versions only, "
+    return read_text(path, lambda what: _damaged(path, what),
+                     missing=f"the file is missing (carebook writes whole versions only, "
                              f"so {path.parent.name} was changed by something else; "
-                             f"move that folder out of the store)") from None
-    except UnicodeDecodeError as error:
-        raise _damaged(path, f"not UTF-8 text: {error.reason}") from None
-    except OSError as error:
-        raise _damaged(path, f"cannot read the file: {error.strerror or error}") from None
+                             f"move that folder out of the store)")
 
 
 def _load(path: Path, parse: Callable[[str], Any], language: str) -> Any:

@@ -46,6 +46,7 @@ from carebook.pddl.model import (
 )
 from carebook.pddl.syntax_errors import syntax_error
 from carebook.pddl.writer import write_formula
+from carebook.text_files import read_text
 
 __all__ = ["load_domain", "load_problem", "parse_domain", "parse_problem"]
 
@@ -331,13 +332,7 @@ def parse_problem(
 
 def _read(path: str | os.PathLike[str]) -> tuple[str, str]:
     name = os.fspath(path)
-    try:
-        with open(name, encoding="utf-8") as handle:
-            return handle.read(), name
-    except UnicodeDecodeError as err:
-        raise PddlError(f"not UTF-8 text: {err.reason}", name) from None
-    except OSError as err:
-        raise PddlError(f"cannot read the file: {err.strerror or err}", name) from None
+    return read_text(name, lambda message: PddlError(message, name)), name
 
 
 def load_domain(path: str | os.PathLike[str], *, check: bool = True) -> Domain:

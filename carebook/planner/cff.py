@@ -29,6 +29,7 @@ import re
 from carebook.errors import CarebookError
 from carebook.planner.graph import GOAL, PlanGraph, PlanNode
 from carebook.planner.grounding import GroundTask
+from carebook.text_files import read_text
 
 HEADER = "ff: found plan as follows"
 DIVIDER = "-" * 49
@@ -57,14 +58,7 @@ def read_cff_file(path: str | os.PathLike[str]) -> str:
         same words as :func:`carebook.pddl.load_domain` uses for a PDDL file).
     """
     name = os.fspath(path)
-    try:
-        with open(name, encoding="utf-8") as handle:
-            return handle.read()
-    except UnicodeDecodeError as error:
-        raise PlanFormatError(f"not UTF-8 text: {error.reason}", name) from None
-    except OSError as error:
-        raise PlanFormatError(f"cannot read the file: {error.strerror or error}",
-                              name) from None
+    return read_text(name, lambda message: PlanFormatError(message, name))
 
 
 def write_cff(graph: PlanGraph) -> str:
