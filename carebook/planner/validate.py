@@ -22,15 +22,8 @@ from dataclasses import dataclass, field
 from carebook.pddl import Domain, Problem
 from carebook.planner.belief import BeliefSpace
 from carebook.planner.graph import GOAL, PlanGraph
-from carebook.planner.grounding import (
-    Condition,
-    GroundTask,
-    apply_effects,
-    ground,
-    holds,
-)
-from carebook.planner.masks import Components, atom_mask_all
-from carebook.planner.worlds import _holds3
+from carebook.planner.grounding import GroundTask, apply_effects, ground, holds
+from carebook.planner.worlds import count_initial_worlds  # also re-exported here
 
 #: ``method="auto"`` simulates world by world up to this many initial worlds
 EXPLICIT_WORLDS = 4096
@@ -86,9 +79,9 @@ def validate(graph: PlanGraph, domain: Domain, problem: Problem,
     loop = _find_loop(graph)
     if loop is not None:
         return Validation(False, 0, [f"{loop}: the plan loops without reaching the goal"])
-    if method == "beliefs" or (method == "auto"
-                               and count_initial_worlds(task) > EXPLICIT_WORLDS):
-        return _validate_beliefs(graph, BeliefSpace(task), max_problems)
+    worlds = count_initial_worlds(task) if method == "auto" else None
+    if method == "beliefs" or (worlds is not None and worlds > EXPLICIT_WORLDS):
+        return _validate_beliefs(graph, BeliefSpace(task), max_problems, worlds)
     problems: list[str] = []
     for number, world in enumerate(task.initial_worlds):
         trouble = execute(graph, task, world).problem
@@ -214,8 +207,12 @@ def _find_loop(graph: PlanGraph) -> str | None:
     return None
 
 
-def _validate_beliefs(graph: PlanGraph, space: BeliefSpace, max_problems: int) -> Validation:
-    """Run the plan on factored beliefs: each (node, belief) pair is checked once."""
+def _validate_beliefs(graph: PlanGraph, space: BeliefSpace, max_problems: int,
+                      worlds: int | None = None) -> Validation:
+    """Run the plan on factored beliefs: each (node, belief) pair is checked once.
+
+    ``worlds`` is :func:`count_initial_worlds` of the task if the caller has it already.
+    """
     task = space.task
     by_name = {action.name: number for number, action in enumerate(task.actions)}
     problems: list[str] = []
@@ -264,111 +261,6 @@ def _validate_beliefs(graph: PlanGraph, space: BeliefSpace, max_problems: int) -
             problems.append(f"{node.id}: sensing action '{node.action}' has a single successor")
         else:
             stack.append((str(node.next), space.apply(action, belief, keep)))
-    return Validation(not problems, count_initial_worlds(task), problems, "beliefs")
-
-
-def count_initial_worlds(task: GroundTask) -> int:
-    """How many initial worlds ``task`` has, without enumerating them.
-
-    The same number as ``len(task.initial_worlds)``: the unknowns fall into groups
-    coupled by ``oneof``/``or`` clauses; the count is the product of the groups' counts,
-    an unknown read by no clause doubling it.  A group that is one clause over distinct
-    plain atoms is counted in closed form, any other by a search over its unknowns that
-    counts ``2^k`` at once for the k unknowns no open clause reads any more (a satisfied
-    ``or`` is closed) and sets the rest of a ``oneof`` false once one part holds.
-    """
-    unknown = sum(1 << a for a in task.unknown)
-    groups = Components()
-    clauses: list[tuple[str, list[Condition], int]] = []
-    grouped = 0
-    for kind, parts in task.constraints:
-        reads = atom_mask_all(parts) & unknown
-        if not reads and not _possible(kind, parts, task.base, ~0):
-            return 0
-        if reads:
-            groups.union(reads)
-            clauses.append((kind, parts, reads))
-            grouped |= reads
-    members = groups.members(grouped)
-    by_group: dict[int, list[tuple[str, list[Condition], int]]] = {}
-    for clause in clauses:
-        lowest = (clause[2] & -clause[2]).bit_length() - 1
-        by_group.setdefault(groups.find(lowest), []).append(clause)
-    count = 1 << (unknown & ~grouped).bit_count()
-    for root, mine in by_group.items():
-        count *= _count_group(task.base, members[root], unknown, mine)
-        if not count:
-            return 0
-    return count
-
-
-def _count_group(base: int, mask: int, unknown: int,
-                 clauses: list[tuple[str, list[Condition], int]]) -> int:
-    """The assignments of the unknowns ``mask`` that satisfy ``clauses``."""
-    plain = [_plain_mask(parts) for _, parts, _ in clauses]
-    if len(clauses) == 1 and plain[0] is not None and clauses[0][2] == mask:
-        known_true = (plain[0] & ~mask & base).bit_count()
-        free = mask.bit_count()
-        if clauses[0][0] == "oneof":
-            return free if known_true == 0 else int(known_true == 1)
-        return (1 << free) - (known_true == 0)
-    total = 0
-    stack = [(base & ~mask, ~unknown, mask)]  # (world, assigned fluents, unknowns left)
-    while stack:
-        world, assigned, left = stack.pop()
-        forced = 0  # a plain oneof that holds makes its other fluents false
-        for (kind, _, _), atoms in zip(clauses, plain, strict=True):
-            if kind == "oneof" and atoms is not None and atoms & left and (
-                    world & assigned & atoms):
-                forced |= atoms & left
-        if forced:  # their bits are clear in ``world`` already
-            assigned, left = assigned | forced, left & ~forced
-            if not all(_possible(kind, parts, world, assigned, atoms)
-                       for (kind, parts, reads), atoms in zip(clauses, plain, strict=True)
-                       if reads & forced):
-                continue
-        live = 0  # the fluents of clauses an assignment of ``left`` may still break
-        for (kind, parts, reads), atoms in zip(clauses, plain, strict=True):
-            if reads & left and not (kind == "or" and _satisfied(parts, atoms, world,
-                                                                  assigned)):
-                live |= reads
-        if not live & left:
-            total += 1 << left.bit_count()
-            continue
-        bit = (live & left) & -(live & left)
-        now = assigned | bit
-        for candidate in (world & ~bit, world | bit):
-            if all(_possible(kind, parts, candidate, now, atoms)
-                   for (kind, parts, reads), atoms in zip(clauses, plain, strict=True)
-                   if reads & bit):
-                stack.append((candidate, now, left & ~bit))
-    return total
-
-
-def _plain_mask(parts: list[Condition]) -> int | None:
-    """The mask of the parts if every part is a distinct plain atom, else None."""
-    atoms = [p[1] for p in parts if p[0] == "atom"]
-    if len(atoms) != len(parts) or len(set(atoms)) != len(atoms):
-        return None
-    return sum(1 << a for a in atoms)
-
-
-def _satisfied(parts: list[Condition], atoms: int | None, world: int, assigned: int
-               ) -> bool:
-    """Whether some part of a clause already holds, whatever the unassigned fluents."""
-    if atoms is not None:
-        return bool(world & assigned & atoms)
-    return any(_holds3(part, world, assigned) for part in parts)
-
-
-def _possible(kind: str, parts: list[Condition], world: int, assigned: int,
-              atoms: int | None = None) -> bool:
-    """Whether a clause can still hold once the unassigned fluents are chosen."""
-    if atoms is not None:  # distinct plain atoms: bit counts
-        true, open_ = (world & assigned & atoms).bit_count(), atoms & ~assigned
-    else:
-        values = [_holds3(part, world, assigned) for part in parts]
-        true, open_ = values.count(True), None in values
-    if kind == "oneof":
-        return true <= 1 and (true == 1 or bool(open_))
-    return true >= 1 or bool(open_)
+    if worlds is None:
+        worlds = count_initial_worlds(task)
+    return Validation(not problems, worlds, problems, "beliefs")

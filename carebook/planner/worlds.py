@@ -2,20 +2,23 @@
 
 Used by :attr:`carebook.planner.grounding.GroundTask.initial_worlds` (all worlds at
 once) and by :class:`carebook.planner.belief.BeliefSpace` (one group of unknowns at a
-time, :func:`initial_groups_of`).  Seed 000, Figure 3; Contingent-FF's initial-state
-semantics (Hoffmann & Brafman 2005).
+time, :func:`initial_groups_of`); :func:`count_initial_worlds` counts them without
+enumerating them (:func:`carebook.planner.validate.validate`).  Seed 000, Figure 3;
+Contingent-FF's initial-state semantics (Hoffmann & Brafman 2005).
 """
 
 from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Iterator
+from typing import TypeVar
 
-from carebook.planner.grounding import Condition, condition_atoms
-from carebook.planner.masks import bits
+from carebook.planner.grounding import Condition, GroundTask, condition_atoms
+from carebook.planner.masks import Components, atom_mask_all, bits
 
 #: a ``oneof``/``or`` clause of ``:init``, compiled
 Clause = tuple[str, list[Condition]]
+_T = TypeVar("_T")
 
 
 def initial_worlds_of(
@@ -35,22 +38,8 @@ def initial_worlds_of(
         for atom in sorted(atoms):
             watch.setdefault(atom, []).append(constraint)
 
-    def possible(constraint: tuple[str, list[Condition], int | None], world: int,
-                 assigned: int) -> bool:
-        kind, parts, atoms = constraint
-        if atoms is not None:  # the usual case, in O(1): bit counts
-            true = (world & assigned & atoms).bit_count()
-            open_ = atoms & ~assigned
-            if kind == "oneof":
-                return true <= 1 and (true == 1 or open_ != 0)
-            return true >= 1 or open_ != 0
-        values = [_holds3(part, world, assigned) for part in parts]
-        true = values.count(True)
-        if kind == "oneof":
-            return true <= 1 and (true == 1 or None in values)
-        return true >= 1 or None in values
-
-    if not all(possible(constraint, base, assigned_base) for constraint in compiled):
+    if not all(possible(kind, parts, base, assigned_base, atoms)
+               for kind, parts, atoms in compiled):
         return
 
     def extend(position: int, world: int, assigned: int) -> Iterator[int]:
@@ -61,7 +50,8 @@ def initial_worlds_of(
         now = assigned | 1 << atom
         for value in (0, 1):
             candidate = world | (value << atom)
-            if all(possible(constraint, candidate, now) for constraint in watch.get(atom, ())):
+            if all(possible(kind, parts, candidate, now, atoms)
+                   for kind, parts, atoms in watch.get(atom, ())):
                 yield from extend(position + 1, candidate, now)
 
     yield from extend(0, base, assigned_base)
@@ -94,14 +84,7 @@ def initial_groups_of(base: int, unknown: int, constraints: list[Clause], clause
         clauses reading no uncertain fluent, allow no world at all.
     """
     root_of = {atom: root for root, mask in members.items() for atom in bits(mask)}
-    clauses_of: dict[int, list[Clause]] = {}
-    free: list[Clause] = []
-    for constraint, mask in zip(constraints, clauses, strict=True):
-        if not mask:
-            free.append(constraint)
-            continue
-        lowest = (mask & -mask).bit_length() - 1  # its group holds all its fluents
-        clauses_of.setdefault(root_of[lowest], []).append(constraint)
+    clauses_of, free = _by_group(constraints, clauses, root_of.__getitem__)
     group_masks: list[int] = []
     groups: list[frozenset[int]] = []
     contradictory = False
@@ -120,6 +103,128 @@ def initial_groups_of(base: int, unknown: int, constraints: list[Clause], clause
     if free and next(initial_worlds_of(base, [], free), None) is None:
         contradictory = True
     return group_masks, groups, contradictory
+
+
+def count_initial_worlds(task: GroundTask) -> int:
+    """How many initial worlds ``task`` has, without enumerating them.
+
+    The same number as ``len(task.initial_worlds)``: the unknowns fall into groups
+    coupled by ``oneof``/``or`` clauses; the count is the product of the groups' counts,
+    an unknown read by no clause doubling it.  A group that is one clause over distinct
+    plain atoms is counted in closed form, any other by a search over its unknowns that
+    counts ``2^k`` at once for the k unknowns no open clause reads any more (a satisfied
+    ``or`` is closed) and sets the rest of a ``oneof`` false once one part holds.
+    """
+    unknown = sum(1 << a for a in task.unknown)
+    groups = Components()
+    clauses: list[tuple[str, list[Condition], int]] = []
+    grouped = 0
+    for kind, parts in task.constraints:
+        reads = atom_mask_all(parts) & unknown
+        if not reads and not possible(kind, parts, task.base, ~0):
+            return 0
+        if reads:
+            groups.union(reads)
+            clauses.append((kind, parts, reads))
+            grouped |= reads
+    members = groups.members(grouped)
+    by_group, _ = _by_group(clauses, [reads for _, _, reads in clauses], groups.find)
+    count = 1 << (unknown & ~grouped).bit_count()
+    for root, mine in by_group.items():
+        count *= _count_group(task.base, members[root], unknown, mine)
+        if not count:
+            return 0
+    return count
+
+
+def _count_group(base: int, mask: int, unknown: int,
+                 clauses: list[tuple[str, list[Condition], int]]) -> int:
+    """The assignments of the unknowns ``mask`` that satisfy ``clauses``."""
+    plain = [_plain_atoms(parts) for _, parts, _ in clauses]
+    if len(clauses) == 1 and plain[0] is not None and clauses[0][2] == mask:
+        known_true = (plain[0] & ~mask & base).bit_count()
+        free = mask.bit_count()
+        if clauses[0][0] == "oneof":
+            return free if known_true == 0 else int(known_true == 1)
+        return (1 << free) - (known_true == 0)
+    total = 0
+    stack = [(base & ~mask, ~unknown, mask)]  # (world, assigned fluents, unknowns left)
+    while stack:
+        world, assigned, left = stack.pop()
+        forced = 0  # a plain oneof that holds makes its other fluents false
+        for (kind, _, _), atoms in zip(clauses, plain, strict=True):
+            if kind == "oneof" and atoms is not None and atoms & left and (
+                    world & assigned & atoms):
+                forced |= atoms & left
+        if forced:  # their bits are clear in ``world`` already
+            assigned, left = assigned | forced, left & ~forced
+            if not all(possible(kind, parts, world, assigned, atoms)
+                       for (kind, parts, reads), atoms in zip(clauses, plain, strict=True)
+                       if reads & forced):
+                continue
+        live = 0  # the fluents of clauses an assignment of ``left`` may still break
+        for (kind, parts, reads), atoms in zip(clauses, plain, strict=True):
+            if reads & left and not (kind == "or" and _satisfied(parts, atoms, world,
+                                                                  assigned)):
+                live |= reads
+        if not live & left:
+            total += 1 << left.bit_count()
+            continue
+        bit = (live & left) & -(live & left)
+        now = assigned | bit
+        for candidate in (world & ~bit, world | bit):
+            if all(possible(kind, parts, candidate, now, atoms)
+                   for (kind, parts, reads), atoms in zip(clauses, plain, strict=True)
+                   if reads & bit):
+                stack.append((candidate, now, left & ~bit))
+    return total
+
+
+def _satisfied(parts: list[Condition], atoms: int | None, world: int, assigned: int
+               ) -> bool:
+    """Whether some part of a clause already holds, whatever the unassigned fluents."""
+    if atoms is not None:
+        return bool(world & assigned & atoms)
+    return any(_holds3(part, world, assigned) for part in parts)
+
+
+def possible(kind: str, parts: list[Condition], world: int, assigned: int,
+             atoms: int | None = None) -> bool:
+    """Whether a ``oneof``/``or`` clause can still hold once the unassigned fluents are set.
+
+    Parameters
+    ----------
+    kind, parts
+        The clause.
+    world, assigned
+        The fluents true, and those assigned (bit masks).
+    atoms
+        :func:`_plain_atoms` of ``parts``, if not None: counted by bits, in O(1).
+    """
+    if atoms is not None:
+        true, open_ = (world & assigned & atoms).bit_count(), atoms & ~assigned
+    else:
+        values = [_holds3(part, world, assigned) for part in parts]
+        true, open_ = values.count(True), None in values
+    if kind == "oneof":
+        return true <= 1 and (true == 1 or bool(open_))
+    return true >= 1 or bool(open_)
+
+
+def _by_group(items: list[_T], masks: list[int], root: Callable[[int], int]
+              ) -> tuple[dict[int, list[_T]], list[_T]]:
+    """Group clauses by the group of their lowest fluent (a group holds all a clause reads).
+
+    Returns ``({root: its clauses}, the clauses reading no uncertain fluent)``.
+    """
+    grouped: dict[int, list[_T]] = {}
+    free: list[_T] = []
+    for item, mask in zip(items, masks, strict=True):
+        if not mask:
+            free.append(item)
+            continue
+        grouped.setdefault(root((mask & -mask).bit_length() - 1), []).append(item)
+    return grouped, free
 
 
 def _plain_atoms(parts: list[Condition]) -> int | None:
