@@ -69,6 +69,26 @@ def test_the_cli_refuses_to_save_and_stores_nothing(capsys, tmp_path):
                           "--store", store, "--json")
     assert code == 0 and json.loads(out)["diff"]["warnings"]
     assert ProtocolStore(store).numbers("wandering") == [1]
+    # the confirmed loss stays on record: history shows the warning first
+    (saved,) = [v for v in ProtocolStore(store).history("wandering") if v.number == 1]
+    assert saved.changes[0].startswith("Warning: When the door is still open")
+    assert "no longer calls the police" in saved.changes[0]
+
+
+def test_a_dry_run_shows_an_unconfirmed_loss_and_saves_nothing(capsys, tmp_path):
+    answers, store = tmp_path / "a.yaml", tmp_path / "store"
+    answers.write_text(yaml.safe_dump(NEIGHBOUR_FIRST), encoding="utf-8")
+    code, out, err = _cli(capsys, "customize", "wandering", "--answers", answers,
+                          "--store", store, "--dry-run")
+    assert code == 0 and "Traceback" not in err
+    assert "not saved (dry run)" in out and "A save would be refused" in out
+    assert "Warning: When the door is still open" in out  # the unsaved plan is shown
+    assert not store.exists()
+    code, out, err = _cli(capsys, "customize", "wandering", "--answers", answers,
+                          "--dry-run", "--json")
+    shown = json.loads(out)
+    assert code == 0 and shown["needs_confirmation"] and not shown["saved"]
+    assert shown["diff"]["warnings"]
 
 
 @pytest.mark.parametrize(("protocol", "answers"), [

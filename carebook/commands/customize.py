@@ -73,13 +73,19 @@ def open_store(args: argparse.Namespace):
 def run(args: argparse.Namespace) -> int:
     from carebook.knowledge.customise import customise
     from carebook.knowledge.questionnaire import load_answers
+    from carebook.knowledge.safety import LostCallError
 
     store = None if args.dry_run else open_store(args)
     if store is not None:
         store.require("change")  # before any work: AccessDenied -> exit 2
     answers = load_answers(args.answers)
+    unconfirmed = ""  # a dry run shows a loss of a call for help instead of refusing it
     try:
         result = customise(args.protocol, answers)
+    except LostCallError as lost:
+        if store is not None:
+            raise
+        result, unconfirmed = lost.result, str(lost)
     except PlanningFailed as failure:
         if args.json:
             print(json.dumps({"protocol": args.protocol, "version": None, "saved": False,
@@ -93,11 +99,14 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps({"protocol": args.protocol,
                           "version": version.number if version else None,
                           "saved": version is not None, "status": "solved",
+                          "needs_confirmation": bool(unconfirmed),
                           "diff": result.diff.to_json(), "plan": result.graph.to_json()},
                          indent=2))
         return 0
     print(f"== {args.protocol}: " + (f"saved as version {version.number} by {version.user}"
                                      if version else "not saved (dry run)"))
+    if unconfirmed:
+        print(f"A save would be refused: {unconfirmed}")
     print(result.diff.text())
     print()
     print(result.plain())

@@ -50,10 +50,12 @@ class PlanDiff:
         return {"added": list(self.added), "gone": list(self.gone), "lines": list(self.lines),
                 "warnings": list(self.warnings)}
 
+    def warning_lines(self) -> tuple[str, ...]:
+        """The lost calls for help, one ``Warning:`` line each, as they are told first."""
+        return tuple(f"Warning: {_upper(w)}." for w in self.warnings)
+
     def text(self) -> str:
-        warnings = [f"Warning: {_upper(w)}." for w in self.warnings]
-        return "\n".join([*warnings, *self.lines]) if self.lines else "\n".join(
-            [*warnings, "No change to the plan."])
+        return "\n".join([*self.warning_lines(), *(self.lines or ["No change to the plan."])])
 
 
 def _upper(sentence: str) -> str:

@@ -281,13 +281,15 @@ class ProtocolStore:
         """Save a customisation as the next version (needs the *write* role).
 
         Its change lines are computed, under the protocol's lock, against the newest
-        intact version -- the one it follows.
+        intact version -- the one it follows; a call for help the caregiver confirmed
+        taking away (:mod:`carebook.knowledge.safety`) stays on record as the first lines.
         """
         role = self._claim()
         with self._lock(result.protocol):
             previous = self._newest(result.protocol)
-            lines = _lines(previous, _words(previous), result.graph, result.domain,
-                           (result.wording, result.reasons, result.same))
+            lines = result.diff.warning_lines() + _lines(
+                previous, _words(previous), result.graph, result.domain,
+                (result.wording, result.reasons, result.same))
             return self._write(result.protocol, role, result.answers, result.domain_text,
                                result.problem_text, result.graph.dumps(), lines, None,
                                previous.number)
