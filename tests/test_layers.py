@@ -24,7 +24,8 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "carebook"
 
 #: modules every room may import: the package root, errors, access roles, files, data
-BASE = frozenset({"carebook", "errors", "roles", "atomic", "resources", "text_files"})
+BASE = frozenset({"carebook", "errors", "roles", "atomic", "resources", "text_files",
+                  "lazy_names"})
 #: DESIGN's order -- ui/trials > executive > pomdp/planner/knowledge > tasks > skills > home;
 #: pddl is the dialect under the plan-tree decider.  Room -> the other rooms it may import.
 _DECIDERS = frozenset({"pomdp", "planner", "knowledge", "pddl", "tasks", "skills", "home"})

@@ -77,12 +77,12 @@ Semantic map (:class:`SemanticMap`, ``home.semantic_map``, seed 001 §3.1)
 
 from __future__ import annotations
 
-import importlib
 from typing import TYPE_CHECKING
 
 # bound now: the function shares its module's name, and a submodule imported later would
 # otherwise shadow it as the package's attribute (it is light: the URDF read as XML)
 from carebook.home.robot_geometry import RobotGeometry, robot_geometry
+from carebook.lazy_names import lazy_names
 
 #: public name -> the submodule that defines it
 _WHERE = {
@@ -141,14 +141,4 @@ if TYPE_CHECKING:
     from carebook.home.world import Home, HomeOptions
 
 
-def __getattr__(name: str):
-    module = _WHERE.get(name)
-    if module is None:
-        raise AttributeError(f"module 'carebook.home' has no attribute {name!r}")
-    value = getattr(importlib.import_module(f"carebook.home.{module}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *_WHERE})
+__getattr__, __dir__ = lazy_names(__name__, _WHERE, globals())

@@ -9,8 +9,9 @@ not build the lark parser, and nothing here imports unified-planning until asked
 
 from __future__ import annotations
 
-import importlib
 from typing import TYPE_CHECKING
+
+from carebook.lazy_names import lazy_names
 
 #: public name -> the submodule that defines it
 _WHERE = {
@@ -53,14 +54,4 @@ if TYPE_CHECKING:
     from carebook.pddl.writer import write_domain, write_formula, write_problem
 
 
-def __getattr__(name: str):
-    module = _WHERE.get(name)
-    if module is None:
-        raise AttributeError(f"module 'carebook.pddl' has no attribute {name!r}")
-    value = getattr(importlib.import_module(f"carebook.pddl.{module}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *_WHERE})
+__getattr__, __dir__ = lazy_names(__name__, _WHERE, globals())
