@@ -38,11 +38,16 @@ def path(result) -> list[tuple[str, str]]:
 
 
 # -- triggers -----------------------------------------------------------------------------
+def front_door_opened(home: Home) -> float:
+    """When the person opened the front door (not the bedroom door on the way)."""
+    return next(e.time for e in home.person.events("opened_door") if e.detail == home.front_door)
+
+
 def test_the_front_door_opening_at_night_triggers_wandering():
     protocol = load_protocol("wandering", LAYOUT)
     with Home(LAYOUT, seed=1, start="21:50", script="opens_door_2200") as home:
         fired = wait_for_trigger(protocol, home, parse_time("23:00"))
-        opened = home.person.events("opened_door")[0].time
+        opened = front_door_opened(home)
         assert fired is not None and "front_door_contact open" in fired.what
         assert opened <= fired.time <= opened + 1.5
 
@@ -56,7 +61,7 @@ def test_a_dropped_door_sensor_never_triggers_and_a_delayed_one_triggers_late():
     with Home(LAYOUT, seed=1, start="21:50", script="opens_door_2200") as home:
         home.hub.inject(Delay("front_door_contact", seconds=45.0))
         fired = wait_for_trigger(protocol, home, parse_time("22:30"))
-        opened = home.person.events("opened_door")[0].time
+        opened = front_door_opened(home)
         assert fired is not None and opened + 45.0 <= fired.time <= opened + 46.5
 
 

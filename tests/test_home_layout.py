@@ -91,7 +91,7 @@ def _write(tmp_path: Path, mutate) -> Path:
     (lambda d: d["furniture"]["sofa"].update(room="garage"), "furniture.sofa.room"),
     (lambda d: d["furniture"]["sofa"].update(size=[1, 1]), "furniture.sofa.size"),
     (lambda d: d["objects"]["cup"].update(rests_on="fridge"), "objects.cup.rests_on"),
-    (lambda d: d["sensors"][5].update(door="hall_kitchen"), "sensors[5].door"),
+    (lambda d: d["sensors"][5].update(door="cellar"), "sensors[5].door"),
     (lambda d: d["sensors"][0].update(kind="smoke"), "sensors[0].kind"),
     (lambda d: d["schedule"].update(medication=["8 pm"]), "schedule.medication"),
     (lambda d: d["schedule"].update(night=["07:00", "07:00"]), "schedule.night"),

@@ -18,7 +18,7 @@ def test_opens_the_door_at_2200_and_the_sensors_follow_the_walk() -> None:
     with Home("default", seed=3, start="21:55", script="opens_door_2200") as home:
         home.advance_to("22:02")
         person = home.person
-        opened = person.events("opened_door")
+        opened = [e for e in person.events("opened_door") if e.detail == "front"]
         assert len(opened) == 1 and _t("22:00") < opened[0].time < _t("22:01")
         contact = home.hub.events_since(_t("22:00"), "front_door_contact")
         assert [e.value for e in contact] == ["open"]

@@ -27,14 +27,14 @@ def home():
         yield h
 
 
-def test_drives_to_the_kitchen_table_and_parks_within_detection_range(home):
+def test_drives_to_the_kitchen_table_and_parks_with_the_cup_within_detection_range(home):
     navigator = Navigator(home)
     outcome = navigator.go_to_furniture("kitchen_table")
     assert outcome.succeeded, outcome.detail
-    table = np.array(home.layout.furniture["kitchen_table"].center)
+    cup = home.object_position("cup")[:2]  # the object to be detected, not the table centre
     x, y, yaw = outcome.final_pose
-    assert np.hypot(x - table[0], y - table[1]) <= ParkingOptions().detection_range + 0.02
-    facing = math.atan2(table[1] - y, table[0] - x)
+    assert np.hypot(x - cup[0], y - cup[1]) <= ParkingOptions().detection_range
+    facing = math.atan2(cup[1] - y, cup[0] - x)
     assert abs(math.atan2(math.sin(yaw - facing), math.cos(yaw - facing))) < math.radians(3)
     assert clearance(navigator, outcome.trajectory) > 0.27  # the base never touched a wall
 
@@ -53,6 +53,8 @@ def test_parking_candidates_are_indoors(home):
     assert outcome.succeeded, outcome.detail
     ranked = outcome.parking.ranked
     assert ranked and all(home.layout.room_at(*p.xy) != "outside" for p in ranked)
+    box = home.object_position("pill_box")[:2]  # the pill box's surface: the box in range
+    assert np.hypot(*(outcome.final_pose[:2] - box)) <= ParkingOptions().detection_range
 
 
 def test_parks_in_front_of_the_person_outside_personal_space(home):

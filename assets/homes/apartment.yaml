@@ -10,10 +10,14 @@ rooms:
   bedroom: {rect: [1.6, 4.5, 5.5, 8.0]}
   bathroom: {rect: [5.5, 4.5, 8.0, 8.0]}
 doors:
-  entry: {at: [0.8, 0.0], width: 1.0, between: [entrance, outside], leaf: true}
-  entrance_living: {at: [1.6, 2.5], width: 1.0, between: [entrance, kitchen_living]}
-  living_bedroom: {at: [3.0, 4.5], width: 0.9, between: [kitchen_living, bedroom]}
-  living_bathroom: {at: [7.0, 4.5], width: 0.8, between: [kitchen_living, bathroom]}
+  # leaves as in default.yaml: hinged ones swing into the second room of `between`
+  entry: {at: [0.8, 0.0], width: 1.0, between: [entrance, outside], leaf: hinged}
+  entrance_living: {at: [1.6, 2.5], width: 1.0, between: [entrance, kitchen_living],
+                    leaf: sliding}
+  living_bedroom: {at: [3.0, 4.5], width: 0.9, between: [kitchen_living, bedroom],
+                   leaf: hinged}
+  living_bathroom: {at: [7.0, 4.5], width: 0.8, between: [kitchen_living, bathroom],
+                    leaf: hinged}
 furniture:
   dining_table:
     {label: table, room: kitchen_living, center: [3.5, 2.0], size: [1.0, 1.0, 0.74],

@@ -11,11 +11,17 @@ rooms:
   living_room: {rect: [3.0, 3.5, 7.0, 8.0]}
   bedroom: {rect: [0.0, 4.0, 3.0, 8.0]}
 doors:
-  front: {at: [0.0, 2.0], width: 0.9, between: [hall, outside], leaf: true}
-  hall_kitchen: {at: [3.0, 1.5], width: 0.9, between: [hall, kitchen]}
-  hall_bedroom: {at: [1.5, 4.0], width: 0.9, between: [hall, bedroom]}
-  kitchen_living: {at: [5.0, 3.5], width: 1.0, between: [kitchen, living_room]}
-  living_bedroom: {at: [3.0, 6.0], width: 0.9, between: [living_room, bedroom]}
+  # leaf: hinged (swings into the second room) or sliding (runs along its wall);
+  # open: the state when the home is built (exterior doors start closed, others open);
+  # closed_at_night: the person shuts it on going to bed
+  front: {at: [0.0, 2.0], width: 0.9, between: [hall, outside], leaf: hinged}
+  hall_kitchen: {at: [3.0, 1.5], width: 0.9, between: [hall, kitchen], leaf: sliding}
+  hall_bedroom: {at: [1.5, 4.0], width: 0.9, between: [hall, bedroom], leaf: hinged,
+                 closed_at_night: true}
+  kitchen_living: {at: [5.0, 3.5], width: 1.0, between: [kitchen, living_room],
+                   leaf: sliding}
+  living_bedroom: {at: [3.0, 6.0], width: 0.9, between: [living_room, bedroom],
+                   leaf: sliding}
 furniture:
   kitchen_table:
     {label: table, room: kitchen, center: [5.0, 1.6], size: [1.2, 0.8, 0.75],

@@ -21,7 +21,8 @@ import numpy as np
 from carebook.home.clock import DAY, Schedule, parse_time
 from carebook.home.errors import HomeError
 
-#: Activities a person can intend; ``visit:<spot>`` walks to a named spot.
+#: Activities a person can intend; ``visit:<spot>`` walks to a named spot,
+#: ``open_door:<door>`` / ``close_door:<door>`` walks to a door and works its leaf.
 #: ``touch_pill_box`` (picks the box up and puts it back) and ``take_pill_box_away``
 #: (a pill to the mouth, then off with the box, never drinking) are the incomplete
 #: intakes activity recognition must not mistake for one (seed 001 §3.3, Fig. 5).
@@ -124,6 +125,8 @@ SCENARIOS: dict[str, list[Intention]] = {
     "quiet_evening": [_at("21:15", "go_to_bed")],
     "touches_pill_box_2000": [_at("20:00", "touch_pill_box")],
     "takes_pill_box_away_2000": [_at("20:00", "take_pill_box_away")],
+    # the default home's kitchen door: the person walks to it and shuts it
+    "shuts_kitchen_door_1905": [_at("19:05", "close_door:kitchen_living"), _at("19:06", "sit")],
 }
 
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from carebook.home.doors import leaf_box
 from carebook.home.layout import Layout
 
 
@@ -51,8 +52,14 @@ class OccupancyGrid:
 
 
 def occupancy_grid(layout: Layout, resolution: float = 0.05, closed_doors: list[str] = (),
-                   margin: float = 0.5) -> OccupancyGrid:
-    """Rasterise ``layout`` at ``resolution`` [m], grown by ``margin`` [m] on every side."""
+                   margin: float = 0.5, open_doors: list[str] = ()) -> OccupancyGrid:
+    """Rasterise ``layout`` at ``resolution`` [m], grown by ``margin`` [m] on every side.
+
+    ``closed_doors`` fill their gap (as thick as the wall); the leaves of
+    ``open_doors`` are drawn where they stand open (:func:`carebook.home.doors.leaf_box`:
+    a hinged leaf at right angles to the wall, a sliding one beside the gap).  A door in
+    neither list is an empty gap.
+    """
     if resolution <= 0:
         raise ValueError("resolution must be positive")
     x0, y0, x1, y1 = layout.bounds(margin)
@@ -75,6 +82,9 @@ def occupancy_grid(layout: Layout, resolution: float = 0.05, closed_doors: list[
         door = layout.doors[name]
         half = (door.width / 2, layout.walls.thickness / 2)
         _fill_rect(grid, gx, gy, door.at, half if door.axis == "x" else half[::-1], grow)
+    for name in open_doors:
+        leaf = leaf_box(layout, layout.doors[name], True)
+        _fill_rect(grid, gx, gy, leaf.center, leaf.half, grow)
     return OccupancyGrid(grid, (float(x0), float(y0)), float(resolution))
 
 

@@ -69,8 +69,10 @@ class Room:
 class Door:
     """A gap of ``width`` [m] centred at ``at`` on the wall between two rooms.
 
-    ``leaf`` doors (the front door) have a door panel that opens and closes and a
-    contact sensor may watch them; the others are open doorways.
+    ``leaf`` doors have a door panel (``kind``: ``hinged`` or ``sliding``, see
+    :mod:`carebook.home.doors`) that opens and closes, and a contact sensor may watch
+    them; the others are open doorways.  ``starts_open`` is the leaf's state when the
+    home is built; ``closed_at_night`` doors are shut by the person going to bed.
     """
 
     name: str
@@ -79,6 +81,9 @@ class Door:
     between: tuple[str, str]
     leaf: bool
     axis: str  #: "x" if the wall runs along x (door normal along y), else "y"
+    kind: str = "hinged"  #: how the leaf opens: "hinged" or "sliding"
+    starts_open: bool = False
+    closed_at_night: bool = False
 
     @property
     def exterior(self) -> bool:

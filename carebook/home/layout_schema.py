@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from carebook.home.clock import parse_time
+from carebook.home.doors import LEAF_KINDS
 from carebook.home.errors import HomeError
 from carebook.home.layout import (
     OUTSIDE,
@@ -253,9 +254,22 @@ def _doors(fields: _Fields, rooms: dict[str, Room]) -> dict[str, Door]:
         if len(axes) != 1:
             door.fail("at", "the door does not lie on the wall shared by its two rooms")
         leaf = door.get("leaf", OUTSIDE in between)
-        if not isinstance(leaf, bool):
-            door.fail("leaf", f"expected true or false, got {leaf!r}")
-        doors[name] = Door(name, at, width, (between[0], between[1]), leaf, axes.pop())
+        if leaf is True:
+            leaf = "hinged"
+        if leaf is not False and leaf not in LEAF_KINDS:
+            door.fail("leaf", f"expected one of {', '.join(LEAF_KINDS)}, true or false, "
+                              f"got {leaf!r}")
+        flags = {}
+        for key, default in (("open", OUTSIDE not in between), ("closed_at_night", False)):
+            flags[key] = door.get(key, default)
+            if not isinstance(flags[key], bool):
+                door.fail(key, f"expected true or false, got {flags[key]!r}")
+            if flags[key] is not default and leaf is False:
+                door.fail(key, "only a door with a leaf opens and closes")
+        doors[name] = Door(name, at, width, (between[0], between[1]), leaf is not False,
+                           axes.pop(), kind=leaf or "hinged",
+                           starts_open=flags["open"] and leaf is not False,
+                           closed_at_night=flags["closed_at_night"])
     return doors
 
 

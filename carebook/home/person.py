@@ -129,10 +129,14 @@ class Person:
             For an activity not in :data:`~carebook.home.behaviour.ACTIVITIES` nor
             ``visit:<spot>`` of a spot of the layout.
         """
-        spot = activity.split(":", 1)[1] if activity.startswith("visit:") else None
-        if activity not in ACTIVITIES and spot not in self.home.layout.spots:
-            raise HomeError(f"unknown activity {activity!r}; choose from {list(ACTIVITIES)} "
-                            f"or visit:<spot> of {sorted(self.home.layout.spots)}")
+        kind, _, arg = activity.partition(":")
+        spot = arg if kind == "visit" else None
+        leaves = [d for d, door in self.home.layout.doors.items() if door.leaf]
+        door_arg = kind in ("open_door", "close_door") and arg in leaves
+        if activity not in ACTIVITIES and spot not in self.home.layout.spots and not door_arg:
+            raise HomeError(f"unknown activity {activity!r}; choose from {list(ACTIVITIES)}, "
+                            f"visit:<spot> of {sorted(self.home.layout.spots)} or "
+                            f"open_door:<door> / close_door:<door> of {leaves}")
         self.queue.clear()
         spots = self.home.layout.spots
         a = _Action
@@ -161,8 +165,12 @@ class Person:
                                a("pause", None, self.behaviour.hesitate_at_door, "at_door"),
                                a("walk", "outside"), a("note", "went_outside")])
         elif activity == "go_to_bed":
-            self.queue.extend([a("walk", "bed_side" if "bed_side" in spots else self.seat),
-                               a("note", "in_bed")])
+            bed = "bed_side" if "bed_side" in spots else self.seat
+            self.queue.extend(self._shut_for_the_night(spots[bed]))
+            self.queue.extend([a("walk", bed), a("note", "in_bed")])
+        elif door_arg:
+            self.queue.extend([a("walk", self._door_side(arg, self.room)),
+                               a("door", (arg, kind == "open_door"), 2.0)])
         elif activity == "sit":
             self.queue.extend([a("walk", self.seat), a("note", "sitting")])
         else:
@@ -212,11 +220,38 @@ class Person:
             self.start_after("go_to_bed")
         return True
 
+    def turn_towards(self, xy: tuple[float, float]) -> None:
+        """The person turns on the spot to face ``xy`` (asked to by the robot)."""
+        self.yaw = math.atan2(xy[1] - self.position[1], xy[0] - self.position[0])
+        self.note("turned_towards", f"{xy[0]:.2f},{xy[1]:.2f}")
+        self._sync()
+
     def start_after(self, activity: str) -> None:
         """Append an activity after the current queue."""
         pending = list(self.queue)
         self.start(activity, put_back=False)
         self.queue.extendleft(reversed(pending))
+
+    def _door_side(self, door: str, room: str) -> tuple[float, float]:
+        """Where to stand to work a door: in front of it, on the side of ``room`` (or of
+        the door's first room when ``room`` is not one of its two)."""
+        d = self.home.layout.doors[door]
+        clearance = self.home.routes.options.door_clearance
+        sides = [(d.at[0] + k * clearance * d.normal[0], d.at[1] + k * clearance * d.normal[1])
+                 for k in (-1.0, 1.0)]
+        rooms = [self.home.layout.room_at(*p) for p in sides]
+        room = room if room in rooms else d.between[0]
+        return sides[rooms.index(room)] if room in rooms else sides[0]
+
+    def _shut_for_the_night(self, bed: tuple[float, float]) -> list[_Action]:
+        """Going to bed: close the bedroom's ``closed_at_night`` doors from inside."""
+        room = self.home.layout.room_at(*bed)
+        steps = []
+        for name, door in self.home.layout.doors.items():
+            if door.leaf and door.closed_at_night and room in door.between:
+                steps += [_Action("walk", self._door_side(name, room)),
+                          _Action("door", (name, False), 2.0)]
+        return steps
 
     def _put_back(self) -> list[_Action]:
         """Putting down what the person holds (nothing if their hand is empty)."""
@@ -253,6 +288,9 @@ class Person:
             self.note(str(act.target))
             self.queue.popleft()
             return budget
+        if act.kind == "door" and not act.target[1] and self.home.in_doorway(act.target[0]):
+            act.elapsed = 0.0  # someone stands in the doorway: wait, then start again
+            return 0.0
         if act.elapsed == 0.0 and not self._begin(act):
             return budget
         used = min(budget, act.duration - act.elapsed)
@@ -313,7 +351,8 @@ class Person:
 
     def _walk(self, act: _Action, budget: float) -> float:
         if act.path is None:
-            goal = self.home.layout.spots[str(act.target)]
+            goal = (act.target if isinstance(act.target, tuple)
+                    else self.home.layout.spots[str(act.target)])
             act.path = self.home.routes.route(tuple(self.position), goal)[1:]
             act.label = str(act.target)
         speed = self.behaviour.walk_speed

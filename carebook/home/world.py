@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 import weakref
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -26,16 +26,16 @@ import numpy as np
 from carebook.home.behaviour import BehaviourProfile, Intention, make_routine, profile, scenario
 from carebook.home.bullet import pb
 from carebook.home.clock import Clock, Schedule, duration
+from carebook.home.doors import initially_open, leaf_box
+from carebook.home.errors import HomeError
 from carebook.home.grid import OccupancyGrid, occupancy_grid
 from carebook.home.layout import Layout, load_layout
 from carebook.home.paths import RouteGraph
+from carebook.home.person import BODY_RADIUS as PERSON_RADIUS
 from carebook.home.person import Person
 from carebook.home.robot import Robot, RobotOptions
 from carebook.home.semantic_map import SemanticMap
 from carebook.home.sensors import ContactSensor, Hub, MotionSensor, SensorOptions
-
-DOOR_LEAF_HEIGHT = 2.0  # [m]
-DOOR_LEAF_THICKNESS = 0.04  # [m]
 
 
 @dataclass(frozen=True)
@@ -89,8 +89,7 @@ class Home:
             intentions = scenario(script) if isinstance(script, str) else list(script)
         self.bodies: dict[str, int] = {}
         self._listeners: list[Callable[[Home], None]] = []
-        self._open: dict[str, bool] = {d: False for d, door in self.layout.doors.items()
-                                       if door.leaf}
+        self._open: dict[str, bool] = initially_open(self.layout)
         self.front_door = next((d for d, door in self.layout.doors.items() if door.exterior),
                                next(iter(self._open), ""))
         self._held: set[str] = set()
@@ -157,10 +156,12 @@ class Home:
         for f in layout.furniture.values():
             half = (f.size[0] / 2, f.size[1] / 2, f.size[2] / 2)
             self._box(f.name, (*f.center, half[2]), half, f.color, yaw=f.yaw)
-        for door in layout.doors.values():
-            if door.leaf:
-                self._box(f"door-{door.name}", *self._leaf_pose(door.name, False)[:2],
-                          (0.55, 0.35, 0.2))
+        for name, is_open in self._open.items():  # every leaf, in its starting state
+            box = leaf_box(layout, layout.doors[name], is_open)
+            closed = leaf_box(layout, layout.doors[name], False)
+            self._box(f"door-{name}", (*closed.center, box.height / 2),
+                      (*closed.half, box.height / 2), (0.55, 0.35, 0.2))
+            self._place_leaf(name)
         sx, sy, syaw = layout.charging_station
         back = (sx - 0.45 * math.cos(syaw), sy - 0.45 * math.sin(syaw))
         self._box("charging_station", (*back, 0.15), (0.08, 0.25, 0.15), (0.2, 0.7, 0.3),
@@ -172,37 +173,68 @@ class Home:
             self._box(obj.name, pos, tuple(s / 2 for s in obj.size), obj.color, obj.mass,
                       cylinder=obj.shape != "box")
 
-    def _leaf_pose(self, door: str, is_open: bool) -> tuple[tuple, tuple, float]:
-        """(center, half extents, yaw) of a door leaf, closed in the gap or swung inwards."""
-        d = self.layout.doors[door]
-        w, t, h = d.width, DOOR_LEAF_THICKNESS, DOOR_LEAF_HEIGHT
-        inside = d.between[0] if d.between[1] == "outside" else d.between[1]
-        room = self.layout.rooms.get(inside)
-        sign = 1.0
-        if room is not None:
-            (cx, cy), (nx, ny) = room.center, d.normal
-            sign = 1.0 if (cx - d.at[0]) * nx + (cy - d.at[1]) * ny > 0 else -1.0
-        a, b = (0, 1) if d.axis == "x" else (1, 0)  # along the wall, across it
-        center, half = list(d.at), [0.0, 0.0]
-        half[a], half[b] = (t / 2, w / 2) if is_open else (w / 2, t / 2)
-        if is_open:  # turned about the hinge at one end of the gap, into the room
-            center[a], center[b] = center[a] - w / 2 + t / 2, center[b] + sign * w / 2
-        return ((*center, h / 2), (*half, h / 2), 0.0)
-
     # -- doors ----------------------------------------------------------------------------
     def door_open(self, door: str) -> bool:
         """True if a door is open (doorways without a leaf are always open)."""
         return self._open.get(door, True)
 
     def set_door(self, door: str, is_open: bool) -> None:
-        """Open or close a door leaf (the contact sensor sees it at the next poll)."""
+        """Open or close a door leaf (the contact sensor sees it at the next poll).
+
+        Raises
+        ------
+        HomeError
+            If the door has no leaf, or (closing) the robot or the person stands in its
+            gap: nothing is changed then.
+        """
         if door not in self._open:
-            raise KeyError(f"{door!r} has no door leaf; doors with leaves: {sorted(self._open)}")
-        self._open[door] = is_open
-        center, half, _ = self._leaf_pose(door, is_open)
-        # The leaf's box keeps its shape; an open leaf is the closed box turned 90 degrees.
-        yaw = 0.0 if half == self._leaf_pose(door, False)[1] else math.pi / 2
-        pb.resetBasePositionAndOrientation(self.bodies[f"door-{door}"], center,
+            raise HomeError(f"door {door!r} has no leaf; doors with leaves: "
+                            f"{', '.join(self._open) or 'none'}")
+        if not is_open and self._open[door]:
+            in_the_way = self.in_doorway(door)
+            if in_the_way:
+                raise HomeError(f"cannot close door {door!r}: the {in_the_way} stands in it")
+        self._open[door] = bool(is_open)
+        self._place_leaf(door)
+
+    def open_door(self, door: str) -> None:
+        """Open a door's leaf (:meth:`set_door`)."""
+        self.set_door(door, True)
+
+    def close_door(self, door: str) -> None:
+        """Close a door's leaf (:meth:`set_door`); refused while someone stands in it."""
+        self.set_door(door, False)
+
+    def door_state(self, door: str) -> str:
+        """``"open"`` or ``"closed"``; a doorway without a leaf is always ``"open"``.
+
+        Raises
+        ------
+        HomeError
+            If the layout has no door of that name.
+        """
+        if door not in self.layout.doors:
+            raise HomeError(f"unknown door {door!r}; doors: {', '.join(self.layout.doors)}")
+        return "open" if self.door_open(door) else "closed"
+
+    def in_doorway(self, door: str) -> str | None:
+        """``"robot"`` or ``"person"`` if either's body overlaps the door's closed leaf."""
+        gap = leaf_box(self.layout, self.layout.doors[door], False)
+        x, y, _ = self.robot.base_pose()
+        if gap.contains(x, y, margin=self.robot.footprint_radius):
+            return "robot"
+        if gap.contains(*self.person.position, margin=PERSON_RADIUS):
+            return "person"
+        return None
+
+    def _place_leaf(self, door: str) -> None:
+        """Put the leaf's body where its state says (an open hinged leaf is the closed
+        box turned a quarter; a sliding one is the same box moved along the wall)."""
+        d = self.layout.doors[door]
+        box, closed = leaf_box(self.layout, d, self._open[door]), leaf_box(self.layout, d, False)
+        yaw = 0.0 if box.half == closed.half else math.pi / 2
+        pb.resetBasePositionAndOrientation(self.bodies[f"door-{door}"],
+                                           (*box.center, box.height / 2),
                                            pb.getQuaternionFromEuler([0, 0, yaw]),
                                            physicsClientId=self.client)
 
@@ -383,16 +415,24 @@ class Home:
         self.hub.deliver(now)
 
     # -- geometry for navigation -------------------------------------------------------------
-    def occupancy_grid(self, resolution: float = 0.05, doors_closed: bool | None = None,
+    def occupancy_grid(self, resolution: float = 0.05,
+                       doors_closed: bool | Collection[str] | None = None,
                        margin: float = 0.5) -> OccupancyGrid:
-        """Top-down occupancy of walls, furniture and (closed) door leaves.
+        """Top-down occupancy of walls, furniture and door leaves, closed in their gap
+        or open beside it (:mod:`carebook.home.doors`).
 
-        ``doors_closed=None`` uses the doors' current state.  Unpacks as
-        ``grid, origin, resolution``.
+        ``doors_closed=None`` uses the doors' current state, ``True`` / ``False`` draws
+        every leaf closed / open, a collection of names draws those closed and the rest
+        open.  Unpacks as ``grid, origin, resolution``.
         """
-        closed = [d for d in self._open if (not self._open[d] if doors_closed is None
-                                             else doors_closed)]
-        return occupancy_grid(self.layout, resolution, closed_doors=closed, margin=margin)
+        if doors_closed is None:
+            closed = [d for d, is_open in self._open.items() if not is_open]
+        elif isinstance(doors_closed, bool):
+            closed = list(self._open) if doors_closed else []
+        else:
+            closed = [d for d in self._open if d in set(doors_closed)]
+        return occupancy_grid(self.layout, resolution, closed_doors=closed, margin=margin,
+                              open_doors=[d for d in self._open if d not in closed])
 
     # -- lifetime -------------------------------------------------------------------------------
     def close(self) -> None:

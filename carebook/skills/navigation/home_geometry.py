@@ -35,9 +35,18 @@ ARM_LINKS = ("turntable", "arm_link_2", "arm_link_3", "arm_link_4", "arm_link_6"
 
 def home_costmap(home: Home, options: CostmapOptions | None = None) -> Costmap:
     """The cost map of a :class:`carebook.home.Home` from its top-down occupancy grid,
-    inflated by its robot's footprint radius (read from the URDF) plus the safety margin."""
+    inflated by its robot's footprint radius (read from the URDF) plus the safety margin.
+
+    The map is the home as built: every interior door open (its leaf drawn where it
+    stands open), whatever its state now — a closed one is what the laser sees in the
+    gap, and the sensed layer clears again when it opens (a leaf drawn closed in the
+    static map could never be seen open).  Exterior doors are drawn as they are: the
+    robot has no business outside.
+    """
     options = options or CostmapOptions()
-    grid = home.occupancy_grid(resolution=options.resolution)
+    shut_outside = [name for name, door in home.layout.doors.items()
+                    if door.leaf and door.exterior and not home.door_open(name)]
+    grid = home.occupancy_grid(resolution=options.resolution, doors_closed=shut_outside)
     return Costmap(grid.grid, grid.origin, options, robot_radius=home.robot.footprint_radius)
 
 
@@ -59,6 +68,50 @@ def door_lines(costmap: Costmap, doors: Iterable[Door], pad: float = 0.1) -> lis
         keep = costmap.inside(row, col)
         lines.append(np.unique(row[keep] * costmap.shape[1] + col[keep]))
     return lines
+
+
+def door_gap_cells(costmap: Costmap, layout: Layout) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """The cells of each interior leaf door's closed gap, with their index along the door.
+
+    Returns ``{door: (flat cell ids, along-the-door index of each)}``: the cells within
+    one cell of the wall line, over the gap's width less a cell at either jamb (the
+    laser's hits on a closed leaf land there, see :meth:`Navigator.shut_doors`).
+    """
+    res, out = costmap.resolution, {}
+    for name, door in layout.doors.items():
+        if not door.leaf or door.exterior:
+            continue
+        along = np.arange(-door.width / 2 + res, door.width / 2 - res + 1e-9, res / 2)
+        across = np.array([-res, 0.0, res])
+        aa, cc = np.meshgrid(along, across, indexing="ij")
+        x, y = door.at
+        points = (np.c_[x + aa.ravel(), y + cc.ravel()] if door.axis == "x"
+                  else np.c_[x + cc.ravel(), y + aa.ravel()])
+        row, col = costmap.world_to_cell(points)
+        keep = costmap.inside(row, col)
+        index = np.repeat(np.arange(along.size), across.size)[keep]
+        out[name] = (row[keep] * costmap.shape[1] + col[keep], index)
+    return out
+
+
+def doors_seen_shut(costmap: Costmap, gaps: dict[str, tuple[np.ndarray, np.ndarray]],
+                    layout: Layout, person_xy: np.ndarray, share: float,
+                    person_outline: float) -> list[str]:
+    """Doors whose leaf the laser sees closed in the gap.
+
+    A door counts as shut when sensed cells cover at least ``share`` of its gap's width
+    (``gaps`` from :func:`door_gap_cells`) and the person — whose pose is tracked (seed
+    001 §3.3) — is not within half the door's width plus ``person_outline`` [m] of it:
+    a person in a doorway is not a shut door.
+    """
+    sensed, shut = costmap.sensed.ravel(), []
+    for name, (cells, along) in gaps.items():
+        door = layout.doors[name]
+        if math.dist(tuple(person_xy[:2]), door.at) < door.width / 2 + person_outline:
+            continue
+        if np.unique(along[sensed[cells]]).size >= share * np.unique(along).size:
+            shut.append(name)
+    return shut
 
 
 def door_crossings(doors: Iterable[Door], path: np.ndarray) -> list[tuple[int, Door]]:

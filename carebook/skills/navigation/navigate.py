@@ -15,7 +15,10 @@ top-down occupancy grid inflated by the robot's footprint
    laser scan into the cost map and repairs the plan from the robot's cell; an
    empty ``V_safe`` stops the robot and forces a replan, and a path that stays cut (a
    person in the only doorway, or standing on the goal: detail ``goal occupied``) for
-   ``blocked_patience`` ends in ``blocked``;
+   ``blocked_patience`` ends in ``blocked``; a path cut by a door leaf the laser sees
+   closed in its gap ends at once in ``door_shut``, naming the door (a closed door on
+   the way that leaves another way open is driven around, and listed in
+   ``NavigationOutcome.doors_shut``);
 4. turns in place to the parking heading and checks, against the simulation's ground
    truth, that the robot really stands where it meant to (``localisation_error``: the
    seed's four failures from a wrong parking orientation).
@@ -44,7 +47,13 @@ from carebook.skills.navigation.costmap import disc_points
 from carebook.skills.navigation.door_graph import DoorGraph
 from carebook.skills.navigation.door_planner import DoorAwarePlanner
 from carebook.skills.navigation.grid_graph import GridGraph
-from carebook.skills.navigation.home_geometry import door_lines, home_costmap, robot_footprint
+from carebook.skills.navigation.home_geometry import (
+    door_gap_cells,
+    door_lines,
+    doors_seen_shut,
+    home_costmap,
+    robot_footprint,
+)
 from carebook.skills.navigation.options import LocalisationError, NavigationOptions
 from carebook.skills.navigation.parking import (
     ParkingResult,
@@ -52,7 +61,9 @@ from carebook.skills.navigation.parking import (
     ParkingTask,
     largest_clear_spot,
     select_parking,
+    select_person_parking,
 )
+from carebook.skills.navigation.targets import surface_reach, surface_target
 
 if TYPE_CHECKING:
     from carebook.home import Home
@@ -62,7 +73,7 @@ __all__ = ["LocalisationError", "NavigationOptions", "NavigationOutcome", "Navig
 
 @dataclass(frozen=True)
 class NavigationOutcome:
-    """What a navigation did; ``reason`` is ``succeeded``, ``blocked``,
+    """What a navigation did; ``reason`` is ``succeeded``, ``blocked``, ``door_shut``,
     ``goal_unreachable`` or ``localisation_error``."""
 
     reason: str
@@ -78,6 +89,7 @@ class NavigationOutcome:
     detail: str = ""
     parking: ParkingResult | None = None
     door_graph_plans: int = 0  # replans answered by the door graph (a doorway was blocked)
+    doors_shut: tuple[str, ...] = ()  # doors the laser saw shut on the way (names)
 
     @property
     def succeeded(self) -> bool:
@@ -106,27 +118,43 @@ class Navigator:
         free = np.isfinite(self.costmap.cost)
         _, self._nearest_free = ndimage.distance_transform_edt(~free, return_indices=True)
         self._static_points = self.costmap.obstacle_points(sensed=False)
+        self._gaps = door_gap_cells(self.costmap, home.layout)
+        self._seen_shut: set[str] = set()
         self._count = 0  # navigations so far (indexes the localisation error draws)
         self._bias = (0.0, 0.0)
 
     # -- targets -------------------------------------------------------------------------
 
     def go_to_person(self) -> NavigationOutcome:
-        """Park outside the person's personal space, in front of them, facing them."""
+        """Park outside the person's personal space, in front of them, facing them.
+
+        When nothing in front of them fits (a corner, facing a wall), the fallbacks of
+        :func:`~.parking.select_person_parking` are tried; ``outcome.parking.strategy``
+        says which was used, and after ``ask_to_turn`` the robot asks the person to
+        turn towards it (``person.turn_towards``).
+        """
         person = self.home.person
         x, y = (float(v) for v in person.position[:2])
         target = ParkingTarget(x, y, float(person.yaw), ParkingTask.PERSON,
                                self.options.parking.facing_sector,
                                radius=self.options.person_extent)
-        return self.approach(target)
+        outcome = self.approach(target)
+        if outcome.succeeded and outcome.parking.strategy == "ask_to_turn":
+            rx, ry, _ = self.home.robot.base_pose()
+            self.home.robot.say("Could you turn towards me, please?", self.home.clock.now)
+            person.turn_towards((rx, ry))
+        return outcome
 
-    def go_to_furniture(self, name: str, task: ParkingTask = ParkingTask.SURFACE
-                        ) -> NavigationOutcome:
-        """Park in front of a table, shelf or counter (within the detection range)."""
-        f = self.home.layout.furniture[name]
-        half = 0.5 * math.hypot(f.size[0], f.size[1])
-        return self.approach(ParkingTarget(f.center[0], f.center[1], f.yaw, task, math.pi,
-                                           radius=half))
+    def go_to_furniture(self, name: str, task: ParkingTask = ParkingTask.SURFACE,
+                        look_for: str | list[str] | None = None) -> NavigationOutcome:
+        """Park in front of a table, shelf or counter with what must be seen in range.
+
+        The ring is measured to the farthest of ``look_for`` (default: the small
+        objects the semantic map puts on it), so every one is within the detector's
+        1.5 m (§4.1.1); on an empty surface, to its near edge.
+        """
+        return self.approach(surface_target(self.home, name, task, look_for,
+                                            self.options.surface_margin))
 
     def go_to_charging_station(self) -> NavigationOutcome:
         """Drive to the charging station pose of the layout."""
@@ -158,29 +186,17 @@ class Navigator:
         if not first.succeeded:
             return [first]
         x, y = (float(v) for v in spot())
-        target = ParkingTarget(x, y, 0.0, task, math.pi, radius=self._surface_reach(surface, x, y))
         o = self.options
+        reach = surface_reach(self.home, surface, x, y, o.surface_margin)
+        target = ParkingTarget(x, y, 0.0, task, math.pi, radius=reach)
         return [first, self.approach(target, accuracy=(o.grasp_accuracy, o.grasp_yaw_accuracy))]
-
-    def _surface_reach(self, surface: str, x: float, y: float) -> float:
-        """Distance from an object to the far edge of the surface it stands on: the
-        surface below the object does not hide it from the camera above."""
-        corners = np.array(self.home.layout.furniture[surface].footprint())
-        reach = np.max(np.hypot(corners[:, 0] - x, corners[:, 1] - y))
-        return float(reach) + self.options.surface_margin
 
     def approach(self, target: ParkingTarget,
                  accuracy: tuple[float, float] | None = None) -> NavigationOutcome:
         """Select the parking pose for ``target`` and drive there; when the way to a
         candidate is unreachable or stays cut, try the next closest one."""
         self.forget_sightings()  # parking is judged on the map, not on old scans
-        person = disc_points(self.home.person.position,  # pose P_h is known (§3.3)
-                             self.options.person_outline)
-        obstacles = np.vstack([self._static_points, person])
-        robot_xy = np.array(self.home.robot.base_pose()[:2])
-        result = select_parking(target, robot_xy, obstacles, self.options.parking,
-                                is_free=self._parkable,
-                                footprint_radius=self.home.robot.footprint_radius)
+        result = self.parking_for(target)
         tried = result.ranked[: self.options.candidates_tried]
         if not tried:
             return self._outcome("goal_unreachable", np.r_[target.x, target.y, target.theta],
@@ -188,9 +204,22 @@ class Navigator:
         outcome = None
         for pose in tried:  # closest first; the next one if no path leads there
             outcome = self.navigate_to(pose.pose, accuracy=accuracy)
-            if outcome.reason not in {"goal_unreachable", "blocked"}:
+            if outcome.reason not in {"goal_unreachable", "blocked"}:  # door_shut: no way
                 break
         return replace(outcome, parking=result)
+
+    def parking_for(self, target: ParkingTarget,
+                    person_xy: tuple[float, float] | None = None) -> ParkingResult:
+        """The parking poses for ``target`` among the static map and the person (at
+        ``person_xy``, default where the person is: the pose P_h is tracked, §3.3);
+        with the person fallbacks for a :attr:`ParkingTask.PERSON` target."""
+        xy = self.home.person.position if person_xy is None else person_xy
+        person = disc_points(np.asarray(xy, dtype=float), self.options.person_outline)
+        obstacles = np.vstack([self._static_points, person])
+        robot_xy = np.array(self.home.robot.base_pose()[:2])
+        select = select_person_parking if target.task is ParkingTask.PERSON else select_parking
+        return select(target, robot_xy, obstacles, self.options.parking,
+                      is_free=self._parkable, footprint_radius=self.home.robot.footprint_radius)
 
     # -- driving -------------------------------------------------------------------------
 
@@ -209,7 +238,7 @@ class Navigator:
         planner = DoorAwarePlanner(self.graph, self.doors, self._start_cell(),
                                    self.costmap.cell_id(goal[:2]))
         path = planner.plan()
-        self._door_plans = 0
+        self._door_plans, self._seen_shut = 0, set()
         if path is None:
             return self._outcome("goal_unreachable", goal, detail="no path in the static map")
         t0, travelled, replans, stops = home.clock.now, 0.0, 1, 0
@@ -236,6 +265,12 @@ class Navigator:
                 planner.move_to(self._start_cell())
                 path = planner.plan()
                 self._door_plans += planner.answered_by == "door_graph"
+                shut = self.shut_doors() if planner.answered_by == "door_graph" else []
+                self._seen_shut.update(shut)
+                if path is None and shut:
+                    return self._end("door_shut", goal, t0, travelled, replans, stops,
+                                     trajectory, waypoints, accuracy,
+                                     "the way is shut by door " + ", ".join(map(repr, shut)))
                 if path is None:
                     cut_since = now if cut_since is None else cut_since
                     if now - cut_since > o.blocked_patience:
@@ -271,6 +306,12 @@ class Navigator:
         trajectory.append(np.array(home.robot.base_pose()))
         return self._end("succeeded", goal, t0, travelled, replans, stops, trajectory,
                          waypoints, accuracy)
+
+    def shut_doors(self) -> list[str]:
+        """Doors the laser sees shut now (:func:`~.home_geometry.doors_seen_shut`)."""
+        return doors_seen_shut(self.costmap, self._gaps, self.home.layout,
+                               self.home.person.position[:2], self.options.door_seen_shut,
+                               self.options.person_outline)
 
     def _parkable(self, xy: np.ndarray) -> bool:
         """A parking position: free in the cost map and indoors (the grid's margin
@@ -383,7 +424,8 @@ class Navigator:
         return NavigationOutcome(reason, goal, true, self.believed_pose(),
                                  self.home.clock.now - t0, travelled, replans, stops,
                                  np.array(trajectory), waypoints, detail,
-                                 door_graph_plans=self._door_plans)
+                                 door_graph_plans=self._door_plans,
+                                 doors_shut=tuple(sorted(self._seen_shut)))
 
     def _outcome(self, reason: str, goal: np.ndarray, detail: str = "",
                  parking: ParkingResult | None = None) -> NavigationOutcome:

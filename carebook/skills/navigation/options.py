@@ -70,4 +70,6 @@ class NavigationOptions:
     person_outline: float = 0.25  # [m] radius of the person's disc among parking obstacles
     person_extent: float = 0.3  # [m] the person's own radius: it does not block the sight
     surface_margin: float = 0.05  # [m] added to the reach across a surface to an object
+    #: [-] share of a doorway's width the laser must see filled for the door to count as shut
+    door_seen_shut: float = 0.5
     localisation_error: LocalisationError | None = None

@@ -6,7 +6,10 @@ circles around the target whose radius the task sets:
 * **person** (activity monitoring, communication; one step): outside the 1.2 m personal
   space of proxemics, in front of the person and facing them;
 * **surface** (first step of grasping and of release): within the 1.5 m range of the
-  object detector, on the accessible side of the table or shelf;
+  object detector *of the objects to be detected* — the radius is measured to the
+  farthest of them, not to the furniture's centre (half a table's length would put a
+  cup out of range), or, with nothing to look for, to the surface's near edge
+  (:attr:`ParkingTarget.measure`);
 * **grasp** (second step, once the pill box is seen): within ~1 m of it, the manipulator
   workspace that avoids singularities;
 * **release** (second step): within ~1 m of the centre of the largest clear part of the
@@ -23,13 +26,19 @@ behind a thin wall would pass).  Among the rest the one at the smallest *Euclide
 distance from the robot
 is chosen, as in the seed; :func:`select_parking` returns them all in that order, so the
 navigate skill can fall back to the next one when the first is unreachable by path.
+
+A person in a corner or facing a wall leaves no pose in front of them that fits.  The
+seed's robot would give up; :func:`select_person_parking` falls back, in order, to a
+wider ring (up to ``ParkingOptions.wide_ring``), a side approach (the sector widened to
+``side_sector``) and any side at all, asking the person to turn towards the robot —
+and :attr:`ParkingResult.strategy` says which was used.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import StrEnum
 
 import numpy as np
@@ -64,6 +73,12 @@ class ParkingOptions:
     #: cell's diagonal, so a one-cell wall cannot slip between two samples
     sight_clearance: float = 0.04
     rings: int = 4  # [-] circles between the inner and outer radius
+    #: [m] kept inside the detection range when the radius is measured to what must be seen
+    view_margin: float = 0.05
+    ring_step: float = 0.1  # [m] spacing of the circles when radii are measured to points
+    # -- fallbacks when no pose in front of a person fits (select_person_parking)
+    wide_ring: tuple[float, float] = (1.3, 2.4)  # [m] radii of the wider ring
+    side_sector: float = math.radians(110.0)  # [rad] half-angle of the side approach
     angles: int = 72  # [-] candidates per circle (every 5°)
 
 
@@ -81,6 +96,11 @@ class ParkingTarget:
     task: ParkingTask = ParkingTask.PERSON
     sector: float = math.pi  # [rad]
     radius: float = 0.35  # [m] the target's own extent: its points do not block the sight
+    #: what the ring's radius is measured to: ``"centre"`` (x, y); ``"farthest"`` of
+    #: ``points`` (every one must be in range: the objects to be detected); ``"nearest"``
+    #: of ``points`` (e.g. a surface's outline: its near edge)
+    measure: str = "centre"
+    points: tuple[tuple[float, float], ...] = ()  # [m]
 
 
 @dataclass(frozen=True)
@@ -110,6 +130,9 @@ class ParkingResult:
     candidates: np.ndarray  # (n, 3) x, y, θ [m, m, rad]
     feasible: np.ndarray  # (n,) bool: footprint clear (and free in the cost map)
     ranked: list[ParkingPose]  # feasible candidates, closest to the robot first
+    #: how the candidates were drawn: "ring" (the task's own), or a person fallback
+    #: ("wider_ring", "side", "ask_to_turn")
+    strategy: str = "ring"
 
     @property
     def chosen(self) -> ParkingPose | None:
@@ -127,10 +150,40 @@ def ring_radii(task: ParkingTask, options: ParkingOptions) -> tuple[float, float
     return o.arm_min, o.arm_reach
 
 
-def candidate_poses(target: ParkingTarget, options: ParkingOptions) -> np.ndarray:
-    """Poses on the task's circles inside the target's sector, each facing the target."""
-    inner, outer = ring_radii(target.task, options)
-    radii = np.linspace(inner, outer, max(options.rings, 1))
+def measured_radius(target: ParkingTarget, xy: np.ndarray) -> np.ndarray:
+    """Distance [m] from each of ``xy (n, 2)`` to the target, as ``target.measure`` says."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    if target.measure == "centre" or not target.points:
+        return np.hypot(xy[:, 0] - target.x, xy[:, 1] - target.y)
+    points = np.asarray(target.points, dtype=float).reshape(-1, 2)
+    d = np.hypot(*(xy[:, None, :] - points[None, :, :]).transpose(2, 0, 1))
+    if target.measure == "farthest":
+        return d.max(axis=1)
+    if target.measure == "nearest":
+        return d.min(axis=1)
+    raise ValueError(f"unknown measure {target.measure!r}: centre, farthest or nearest")
+
+
+def candidate_poses(target: ParkingTarget, options: ParkingOptions,
+                    radii_range: tuple[float, float] | None = None) -> np.ndarray:
+    """Poses on the task's circles inside the target's sector, each facing the target.
+
+    With ``target.measure`` other than ``"centre"`` the circles around ``(x, y)`` are
+    spaced ``ring_step`` apart and only the poses whose :func:`measured_radius` falls
+    in the task's range are kept.
+    """
+    inner, outer = radii_range or ring_radii(target.task, options)
+    measured = target.measure != "centre" and bool(target.points)
+    if measured:
+        if target.task is ParkingTask.SURFACE:  # the detector's range, less a margin
+            outer = min(outer, options.detection_range - options.view_margin)
+        # circles around (x, y) whose poses may measure anywhere in [inner, outer]
+        offsets = np.asarray(target.points, dtype=float) - (target.x, target.y)
+        reach = float(np.max(np.hypot(offsets[:, 0], offsets[:, 1])))
+        radii = np.arange(max(inner - reach, options.ring_step), outer + reach + 1e-9,
+                          options.ring_step)
+    else:
+        radii = np.linspace(inner, outer, max(options.rings, 1))
     half = min(target.sector, math.pi)
     count = round(options.angles * half / math.pi)
     if count <= 1:
@@ -142,7 +195,11 @@ def candidate_poses(target: ParkingTarget, options: ParkingOptions) -> np.ndarra
     x = target.x + rr * np.cos(bb)
     y = target.y + rr * np.sin(bb)
     theta = np.angle(np.exp(1j * (bb + math.pi)))  # face the target
-    return np.c_[x.ravel(), y.ravel(), theta.ravel()]
+    poses = np.c_[x.ravel(), y.ravel(), theta.ravel()]
+    if measured:
+        r = measured_radius(target, poses[:, :2])
+        poses = poses[(r >= inner - 1e-9) & (r <= outer + 1e-9)]
+    return poses
 
 
 def select_parking(
@@ -153,6 +210,7 @@ def select_parking(
     is_free: Callable[[np.ndarray], bool] | None = None,
     *,
     footprint_radius: float,
+    radii: tuple[float, float] | None = None,
 ) -> ParkingResult:
     """Choose where to park for ``target`` (§4.1.1).
 
@@ -172,6 +230,8 @@ def select_parking(
         lethal" (:meth:`Costmap.is_free`).
     footprint_radius
         The robot's footprint radius [m], e.g. :attr:`carebook.home.Robot.footprint_radius`.
+    radii
+        Inner and outer radius of the ring, instead of the task's (:func:`ring_radii`).
 
     Returns
     -------
@@ -179,7 +239,7 @@ def select_parking(
         ``chosen`` is ``None`` when no candidate fits.
     """
     o = options or ParkingOptions()
-    candidates = candidate_poses(target, o)
+    candidates = candidate_poses(target, o, radii)
     points = np.asarray(obstacles, dtype=float).reshape(-1, 2)
     feasible = np.ones(len(candidates), dtype=bool)
     if len(points):
@@ -190,7 +250,7 @@ def select_parking(
         feasible &= _in_sight(candidates, target, tree, o)
     if is_free is not None:
         feasible &= np.array([is_free(c[:2]) for c in candidates], dtype=bool)
-    radius = np.hypot(candidates[:, 0] - target.x, candidates[:, 1] - target.y)
+    radius = measured_radius(target, candidates[:, :2])
     distance = np.hypot(*(candidates[:, :2] - np.asarray(robot_xy, dtype=float)[:2]).T)
     order = [i for i in np.argsort(distance, kind="stable") if feasible[i]]
     ranked = [
@@ -198,6 +258,44 @@ def select_parking(
         for i in order
     ]
     return ParkingResult(target, candidates, feasible, ranked)
+
+
+#: The person fallbacks of :func:`select_person_parking`, in the order they are tried.
+PERSON_STRATEGIES = ("ring", "wider_ring", "side", "ask_to_turn")
+
+
+def select_person_parking(
+    target: ParkingTarget,
+    robot_xy: np.ndarray,
+    obstacles: np.ndarray,
+    options: ParkingOptions | None = None,
+    is_free: Callable[[np.ndarray], bool] | None = None,
+    *,
+    footprint_radius: float,
+) -> ParkingResult:
+    """Parking next to a person, with fallbacks when nothing in front of them fits.
+
+    Tries :data:`PERSON_STRATEGIES` in order and returns the first result with a
+    feasible pose (or the last, empty one): the task's ring in front of the person;
+    the ``wide_ring``; the side approach (``side_sector``); any side, the robot then
+    asking the person to turn towards it.  Every pose stays outside the personal space.
+    Parameters as :func:`select_parking`.
+    """
+    o = options or ParkingOptions()
+    inner = ring_radii(ParkingTask.PERSON, o)[0]
+    wide = (max(inner, o.wide_ring[0]), max(inner, o.wide_ring[1]))
+    sectors = {"ring": target.sector, "wider_ring": target.sector,
+               "side": max(target.sector, o.side_sector), "ask_to_turn": math.pi}
+    result = None
+    for strategy in PERSON_STRATEGIES:
+        attempt = replace(target, sector=sectors[strategy])
+        result = replace(select_parking(attempt, robot_xy, obstacles, o, is_free,
+                                        footprint_radius=footprint_radius,
+                                        radii=None if strategy == "ring" else wide),
+                         strategy=strategy)
+        if result.ranked:
+            break
+    return result
 
 
 def _in_sight(
