@@ -9,7 +9,7 @@ from carebook.commands import available
 
 HELP = "run a benchmark (planner, home, navigation, ...) and print its figures"
 TARGETS = ("planner", "home", "navigation", "pomdp", "suggestions", "perception",
-           "manipulation", "episode", "trials")
+           "manipulation", "episode", "trials", "parking")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -49,7 +49,8 @@ Robot (:class:`Robot`, ``home.robot``)
 Person (:class:`Person`, ``home.person``)
     ``position``, ``yaw``, ``room``, ``activity``, ``holding``, ``moving``,
     ``remind(topic="medication" | "stay_inside", modality="speech" | "video") -> bool``,
-    ``start(activity)``, ground truth ``log`` / ``events(what)`` (``took_medication``,
+    ``start(activity)`` (also ``open_door:<door>`` / ``close_door:<door>``),
+    ``turn_towards(xy)``, ground truth ``log`` / ``events(what)`` (``took_medication``,
     ``forgot_medication``, ``could_not_find_pill_box``, ``opened_door``,
     ``went_outside`` ...); profiles in ``PROFILES``, scenarios in ``SCENARIOS``.
 Smart home (:class:`Hub`, ``home.hub``; sensors in ``home.sensors``)
@@ -59,6 +60,10 @@ Smart home (:class:`Hub`, ``home.hub``; sensors in ``home.sensors``)
     ``sensor``, ``kind``, ``value``, ``received``).
 Doors and objects
     ``home.front_door``, ``door_open(name)``, ``set_door(name, open)``,
+    ``open_door(name)`` / ``close_door(name)`` (refused while the robot or the person
+    stands in the gap), ``door_state(name) -> "open" | "closed"``, ``in_doorway(name)``
+    (every door of the shipped homes has a hinged or sliding leaf,
+    :mod:`carebook.home.doors`),
     ``object_position(name)``, ``place_object(name, at=(x, y) | on=furniture)``,
     ``grasp_object(name)``, ``carry_object(name, xyz)``, ``sync_semantic_map()``,
     ``add_obstacle(name, at, half, height=1.0)`` / ``remove_obstacle(name)`` (a box the
