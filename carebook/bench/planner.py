@@ -31,6 +31,7 @@ import time
 
 from carebook.commands import arguments
 from carebook.errors import CarebookError
+from carebook.planner.classics import CLASSICS
 from carebook.planner.families import FAMILIES
 from carebook.resources import PROTOCOLS
 
@@ -66,12 +67,18 @@ Measured with cProfile on this machine class (2 cores; ``--profile`` prints it a
 __doc__ = __doc__.format(profile_note=PROFILE_NOTE)
 
 HELP = "time the contingent planner on generated care-protocol families and the baselines"
+#: every family ``--family`` accepts: the project's own and the classic benchmarks
+ALL_FAMILIES = {**FAMILIES, **CLASSICS}
+#: ``--family classics`` stands for every classic benchmark family
+CLASSICS_GROUP = "classics"
 PROTOCOL_RUNS = 20
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--family", action="append", choices=sorted(FAMILIES),
-                        help="family to run (repeatable; default: all)")
+    parser.add_argument("--family", action="append",
+                        choices=[*sorted(ALL_FAMILIES), CLASSICS_GROUP],
+                        help="family to run (repeatable; 'classics' = every classic "
+                             "contingent benchmark; default: the care-protocol families)")
     parser.add_argument("--sizes", type=sizes, default="5,10,20,40,80",
                         help="comma-separated sizes (default 5,10,20,40,80)")
     parser.add_argument("--time-limit", type=arguments.positive_seconds, default=60.0, metavar="S",
@@ -82,6 +89,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--profile", action="store_true",
                         help="also print a cProfile summary of the largest instance "
                              "(on stderr with --json)")
+    parser.add_argument("--against-cff", metavar="PATH",
+                        help="also run Contingent-FF (the binary at PATH) and carebook as "
+                             "whole processes, alternating, each capped at --time-limit; "
+                             "print solved / time / plan size for both, both plans "
+                             "validated (never required: 'not installed' if PATH is none)")
+    parser.add_argument("--repeats", type=arguments.count(1, 9), default=1, metavar="N",
+                        help="with --against-cff: runs of each solved instance, median "
+                             "time (default 1)")
 
 
 #: Largest instance size accepted: beyond it building the instance alone takes minutes.
@@ -105,7 +120,7 @@ def solve(family: str, size: int, time_limit: float = 60.0) -> dict:
     from carebook.planner import PlannerOptions, plan, validate
 
     started = time.perf_counter()
-    domain, problem = FAMILIES[family].instance(size)
+    domain, problem = ALL_FAMILIES[family].instance(size)
     graph = plan(domain, problem, PlannerOptions(time_limit=time_limit))
     seconds = time.perf_counter() - started
     row = {"family": family, "size": size, "status": graph.status,
@@ -138,10 +153,10 @@ def process_seconds(family: str, size: int, time_limit: float) -> float:
     import tempfile
     from pathlib import Path
 
-    if family not in FAMILIES:
+    if family not in ALL_FAMILIES:
         raise CarebookError(f"bench planner: no family {family!r}; "
-                            f"the families are {', '.join(sorted(FAMILIES))}")
-    chosen = FAMILIES[family]
+                            f"the families are {', '.join(sorted(ALL_FAMILIES))}")
+    chosen = ALL_FAMILIES[family]
     with tempfile.TemporaryDirectory(prefix="carebook-bench-") as folder:
         domain, problem = Path(folder, "domain.pddl"), Path(folder, "problem.pddl")
         domain.write_text(chosen.domain_text, encoding="utf-8")
@@ -193,8 +208,36 @@ def profile(family: str, size: int, time_limit: float, top: int = 12) -> str:
     return out.getvalue()
 
 
+def chosen_families(named: list[str] | None) -> list[str]:
+    """The ``--family`` choices in order, ``classics`` expanded, each once."""
+    names: list[str] = []
+    for name in named or sorted(FAMILIES):
+        names += sorted(CLASSICS) if name == CLASSICS_GROUP else [name]
+    return list(dict.fromkeys(names))
+
+
+def run_against_cff(args: argparse.Namespace, families: list[str]) -> int:
+    """Both planners side by side (:mod:`carebook.bench.versus_cff`) and the summary."""
+    from carebook.bench import versus_cff
+
+    echo = None if args.json else (lambda line: print(line, flush=True))
+    rows = versus_cff.compare(ALL_FAMILIES, families, args.sizes, args.against_cff,
+                              args.time_limit, args.repeats, echo)
+    summary = versus_cff.format_summary(rows)
+    if args.json:
+        print(json.dumps({"against_cff": args.against_cff, "time_limit": args.time_limit,
+                          "rows": rows}, indent=2))
+    else:
+        print(f"\nlargest size solved (whole process, capped at {args.time_limit:g} s):")
+        print(summary)
+    invalid = [r for row in rows for r in row["runs"].values() if r["status"] == "invalid"]
+    return 1 if any(r["planner"] == "carebook" for r in invalid) else 0
+
+
 def run(args: argparse.Namespace) -> int:
-    families = args.family or sorted(FAMILIES)
+    families = chosen_families(args.family)
+    if args.against_cff is not None:
+        return run_against_cff(args, families)
     rows = []
     for family in families:
         for size in args.sizes:

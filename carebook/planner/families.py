@@ -168,13 +168,17 @@ def escalation_problem(prompts: int) -> str:
 
 @dataclass(frozen=True)
 class Family:
-    """A benchmark family: PDDL generators and the plan's leaf count as a tree."""
+    """A benchmark family: PDDL generators and the plan's leaf count as a tree.
+
+    ``tree_leaves`` is ``None`` where the number of leaves depends on the plan found
+    (the classic families of :mod:`carebook.planner.classics`).
+    """
 
     name: str
     size_name: str
     domain_text: str
     problem_text: Callable[[int], str]
-    tree_leaves: Callable[[int], int]
+    tree_leaves: Callable[[int], int] | None = None
 
     def instance(self, size: int) -> tuple[Domain, Problem]:
         """Parse the instance of the given size."""

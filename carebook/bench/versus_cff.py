@@ -1,0 +1,211 @@
+"""``carebook bench planner --against-cff PATH``: carebook and Contingent-FF side by side.
+
+Both planners run as whole processes on the same instance files -- ``python -m carebook
+plan DOMAIN PROBLEM --format cff`` and ``PATH -o DOMAIN -f PROBLEM`` (Hoffmann &
+Brafman 2005's Contingent-FF) --, alternating which one goes first from run to run, each
+killed at the time cap.  Both print a plan in Contingent-FF's layered format; both
+plans are read back with :func:`carebook.planner.cff.read_cff` and checked with
+:func:`carebook.planner.validate`, the same code for both, so a plan counts as solved
+only when it is valid.  Contingent-FF is never required: when ``PATH`` is no
+executable file its columns say "not installed".
+
+Plan size is given as the plan graph's nodes (equal steps shared, as carebook plans)
+and its longest branch in steps, for both planners alike.
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from carebook.planner.families import Family
+
+NOT_INSTALLED = "not installed"
+
+
+@dataclass
+class Run:
+    """One planner on one instance: its status, wall seconds (median) and plan size."""
+
+    planner: str
+    status: str  # solved | timeout | unsolvable | failed | invalid | not installed
+    seconds: float | None = None
+    nodes: int | None = None
+    steps: int | None = None
+    valid: bool | None = None
+    note: str = ""
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+
+def installed(path: str | None) -> bool:
+    """Whether ``path`` names an executable file."""
+    return bool(path) and os.path.isfile(str(path)) and os.access(str(path), os.X_OK)
+
+
+def carebook_argv(domain: Path, problem: Path, cap: float) -> list[str]:
+    return [sys.executable, "-m", "carebook", "plan", str(domain), str(problem),
+            "--format", "cff", "--time-limit", f"{cap:g}"]
+
+
+def cff_argv(binary: str, domain: Path, problem: Path) -> list[str]:
+    return [str(binary), "-o", str(domain), "-f", str(problem)]
+
+
+def _timed(argv: list[str], cap: float) -> tuple[float, subprocess.CompletedProcess | None]:
+    """Run ``argv``; wall seconds and the finished process, ``None`` if the cap killed it."""
+    started = time.perf_counter()
+    try:
+        child = subprocess.run(argv, capture_output=True, text=True, errors="replace",
+                               timeout=cap)
+    except subprocess.TimeoutExpired:
+        return time.perf_counter() - started, None
+    return time.perf_counter() - started, child
+
+
+def judge(planner: str, seconds: float, child: subprocess.CompletedProcess | None,
+          domain_text: str, problem_text: str, cap: float) -> Run:
+    """Read the plan a finished process printed and validate it in every initial world."""
+    from carebook.errors import CarebookError
+    from carebook.pddl.parser import parse_domain, parse_problem
+    from carebook.planner import ground, validate
+    from carebook.planner.cff import HEADER, read_cff
+
+    if child is None:
+        return Run(planner, "timeout", note=f"killed at the {cap:g} s cap")
+    out = child.stdout or ""
+    if HEADER not in out.lower():
+        said = [line.strip() for text in (child.stdout, child.stderr) if text
+                for line in text.splitlines() if line.strip()]
+        last = said[-1] if said else f"exit status {child.returncode}, no output"
+        lowered = (out + (child.stderr or "")).lower()
+        if "unsolvable" in lowered or "no plan" in lowered:
+            return Run(planner, "unsolvable", round(seconds, 3), note=last)
+        if "time limit" in lowered or "timeout" in lowered or "gave up" in lowered:
+            return Run(planner, "timeout", round(seconds, 3), note=last)
+        return Run(planner, "failed", round(seconds, 3), note=last)
+    domain = parse_domain(domain_text, "<domain>")
+    problem = parse_problem(problem_text, "<problem>", domain=domain)
+    task = ground(domain, problem)
+    try:
+        graph = read_cff(out[out.lower().index(HEADER):], task, f"<{planner} plan>")
+    except CarebookError as error:
+        return Run(planner, "invalid", round(seconds, 3), valid=False, note=str(error))
+    verdict = validate(graph, domain, problem, task=task)
+    return Run(planner, "solved" if verdict.valid else "invalid", round(seconds, 3),
+               len(graph), graph.height(), verdict.valid,
+               "" if verdict.valid else "; ".join(verdict.problems[:2]))
+
+
+def side_by_side(family: Family, size: int, cff: str | None, cap: float,
+                 repeats: int = 1, skip: frozenset[str] = frozenset()) -> dict[str, Run]:
+    """Both planners on one instance, ``repeats`` times each, alternating who goes first.
+
+    ``seconds`` is the median over the repeats; a planner that is not solved on its
+    first run is not repeated.  A planner named in ``skip`` is not run (status
+    ``skipped``: it failed on a smaller size).
+    """
+    domain_text, problem_text = family.domain_text, family.problem_text(size)
+    planners = ["carebook", "contingent-ff"]
+    times: dict[str, list[float]] = {p: [] for p in planners}
+    runs: dict[str, Run] = {}
+    if not installed(cff):
+        runs["contingent-ff"] = Run("contingent-ff", NOT_INSTALLED,
+                                    note=f"{cff!r} is no executable file" if cff else "")
+    for planner in skip:
+        runs.setdefault(planner, Run(planner, "skipped", note="failed at a smaller size"))
+    with tempfile.TemporaryDirectory(prefix="carebook-versus-") as folder:
+        domain, problem = Path(folder, "domain.pddl"), Path(folder, "problem.pddl")
+        domain.write_text(domain_text, encoding="utf-8")
+        problem.write_text(problem_text, encoding="utf-8")
+        for repeat in range(repeats):
+            order = planners if repeat % 2 == 0 else planners[::-1]
+            for planner in order:
+                if planner in runs and (repeat == 0 or not runs[planner].solved):
+                    continue
+                argv = (carebook_argv(domain, problem, cap) if planner == "carebook"
+                        else cff_argv(str(cff), domain, problem))
+                seconds, child = _timed(argv, cap)
+                if repeat == 0:
+                    runs[planner] = judge(planner, seconds, child, domain_text,
+                                          problem_text, cap)
+                if runs[planner].solved:
+                    times[planner].append(seconds)
+    for planner, run in runs.items():
+        if run.solved and times[planner]:
+            run.seconds = round(statistics.median(times[planner]), 3)
+    return {p: runs[p] for p in planners}
+
+
+def largest_within(rows: list[dict], limit: float) -> dict[tuple[str, str], int | None]:
+    """``{(family, planner): largest size solved within limit seconds}`` (None: none)."""
+    best: dict[tuple[str, str], int | None] = {}
+    for row in rows:
+        for planner, run in row["runs"].items():
+            key = (row["family"], planner)
+            best.setdefault(key, None)
+            if run["status"] == "solved" and run["seconds"] <= limit:
+                best[key] = max(best[key] or 0, row["size"])
+    return best
+
+
+def compare(families: dict[str, Family], names: list[str], sizes: list[int],
+            cff: str | None, cap: float, repeats: int, echo=None) -> list[dict]:
+    """Every family at every size, side by side; a planner that fails is not run on
+    larger sizes of that family (its later rows say ``skipped``)."""
+    rows = []
+    for name in names:
+        failed: set[str] = set()
+        for size in sizes:
+            runs = side_by_side(families[name], size, cff, cap, repeats, frozenset(failed))
+            failed |= {p for p, r in runs.items()
+                       if r.status not in ("solved", "skipped", NOT_INSTALLED)}
+            row = {"family": name, "size": size,
+                   "runs": {p: asdict(r) for p, r in runs.items()}}
+            rows.append(row)
+            if echo is not None:
+                echo(format_row(row))
+    return rows
+
+
+def format_row(row: dict) -> str:
+    cells = []
+    for planner, run in row["runs"].items():
+        if run["status"] == "solved":
+            cells.append(f"{planner} solved {run['seconds']:>7.2f} s "
+                         f"nodes {run['nodes']:>5} steps {run['steps']:>4} valid")
+        else:
+            note = f" ({run['note']})" if run["note"] else ""
+            cells.append(f"{planner} {run['status']}{note}")
+    return f"{row['family']:<12} {row['size']:>4}  " + "  |  ".join(cells)
+
+
+def format_summary(rows: list[dict]) -> str:
+    """The README's table: the largest size each planner solves within 10 s and 60 s."""
+    ten, sixty = largest_within(rows, 10.0), largest_within(rows, 60.0)
+    families = list(dict.fromkeys(row["family"] for row in rows))
+    tried = {f: [r["size"] for r in rows if r["family"] == f] for f in families}
+    lines = ["| family | sizes tried | carebook ≤ 10 s | carebook ≤ 60 s "
+             "| Contingent-FF ≤ 10 s | Contingent-FF ≤ 60 s |",
+             "|---|---|---|---|---|---|"]
+    for f in families:
+        cells = [_cell(rows, table, f, planner) for planner in ("carebook", "contingent-ff")
+                 for table in (ten, sixty)]
+        lines.append(f"| {f} | {','.join(map(str, tried[f]))} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _cell(rows: list[dict], table: dict, family: str, planner: str) -> str:
+    status = {r["runs"][planner]["status"] for r in rows if r["family"] == family}
+    if status == {NOT_INSTALLED}:
+        return NOT_INSTALLED
+    value = table.get((family, planner))
+    return "-" if value is None else str(value)
