@@ -10,9 +10,8 @@ from __future__ import annotations
 
 import json
 from collections import deque
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from functools import cache
 
 GOAL = "goal"
 STATUSES = ("solved", "unsolvable", "timeout")
@@ -122,14 +121,7 @@ class PlanGraph:
         """How many leaves the same plan has when written out as a tree."""
         if self.root is None:
             return 0
-
-        @cache
-        def leaves(node_id: str) -> int:
-            if node_id == GOAL:
-                return 1
-            return sum(leaves(child) for _, child in self.nodes[node_id].successors())
-
-        return leaves(self.root)
+        return self._fold(1, sum)
 
     def height(self) -> int | None:
         """The most steps any run of the plan takes: actions on its longest branch.
@@ -139,16 +131,24 @@ class PlanGraph:
         """
         if self.root is None:
             return None
-        depth: dict[str, int] = {GOAL: 0}
-        stack = [self.root]
+        return self._fold(0, lambda depths: 1 + max(depths))
+
+    def _fold(self, at_goal: int, combine: Callable[[list[int]], int]) -> int:
+        """A value per node from its children's, from the goal up to the root.
+
+        Post-order without recursion (plans can be thousands of steps deep), each node
+        once (a DAG shares them).  Raises ``ValueError`` on a cycle.
+        """
+        value: dict[str, int] = {GOAL: at_goal}
+        stack = [str(self.root)]
         on_path: set[str] = set()
-        while stack:  # post-order without recursion: plans can be thousands deep
+        while stack:
             node_id = stack[-1]
-            if node_id in depth:
+            if node_id in value:
                 stack.pop()
                 continue
             children = [c for _, c in self.nodes[node_id].successors()]
-            todo = [c for c in children if c not in depth]
+            todo = [c for c in children if c not in value]
             if todo and node_id not in on_path:
                 on_path.add(node_id)
                 for child in todo:
@@ -159,9 +159,9 @@ class PlanGraph:
             if todo:
                 raise ValueError(f"the plan has a cycle through {node_id}")
             on_path.discard(node_id)
-            depth[node_id] = 1 + max(depth[c] for c in children)
+            value[node_id] = combine([value[c] for c in children])
             stack.pop()
-        return depth[self.root]
+        return value[str(self.root)]
 
     def branches(self) -> list[list[tuple[str, bool | None]]]:
         """Every root-to-goal path as ``[(action, observed value or None), ...]``.
