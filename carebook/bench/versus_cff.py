@@ -9,8 +9,9 @@ plans are read back with :func:`carebook.planner.cff.read_cff` and checked with
 only when it is valid.  Contingent-FF is never required: when ``PATH`` is no
 executable file its columns say "not installed".
 
-Plan size is given as the plan graph's nodes (equal steps shared, as carebook plans)
-and its longest branch in steps, for both planners alike.
+Plan size is counted on the plan as read back, for both planners alike: its nodes
+(steps with equal action and equal sons shared, so a tree and the DAG it folds into
+count the same) and its longest branch in steps.
 """
 
 from __future__ import annotations
