@@ -68,6 +68,7 @@ def test_what_the_other_planner_printed_decides_its_status(child, status):
 def test_a_missing_binary_says_not_installed_and_carebook_still_runs(tmp_path):
     runs = versus_cff.side_by_side(CLASSICS["medpks"], 2, str(tmp_path / "nothing"), cap=60)
     assert runs["contingent-ff"].status == versus_cff.NOT_INSTALLED
+    assert runs["contingent-ff -h 1"].status == versus_cff.NOT_INSTALLED
     assert runs["carebook"].solved and runs["carebook"].valid
 
 
@@ -81,11 +82,15 @@ def test_a_stand_in_planner_runs_as_a_whole_process_and_is_validated(tmp_path):
         "from carebook.pddl.parser import load_domain, load_problem\n"
         "from carebook.planner import plan\n"
         "from carebook.planner.cff import write_cff\n"
-        "d = load_domain(sys.argv[2])\n"
-        "print(write_cff(plan(d, load_problem(sys.argv[4], domain=d))))\n", encoding="utf-8")
+        "a = sys.argv\n"
+        "assert a[1:3] == ['-h', '1'] or len(a) == 5, a\n"
+        "d = load_domain(a[a.index('-o') + 1])\n"
+        "print(write_cff(plan(d, load_problem(a[a.index('-f') + 1], domain=d))))\n",
+        encoding="utf-8")
     script.chmod(0o755)
     runs = versus_cff.side_by_side(CLASSICS["doors"], 3, str(script), cap=60, repeats=2)
-    assert [run.planner for run in runs.values()] == ["carebook", "contingent-ff"]
+    assert list(runs) == ["carebook", "contingent-ff", "contingent-ff -h 1"]
+    assert [run.planner for run in runs.values()] == list(runs)
     assert all(run.solved and run.valid for run in runs.values())
     assert runs["carebook"].nodes == runs["contingent-ff"].nodes
 
@@ -113,6 +118,12 @@ def test_an_uninstalled_planner_is_named_so_in_the_summary():
         "| unix | 1 | 1 | 1 | not installed | not installed |")
 
 
+def test_each_contingent_ff_configuration_is_its_own_column():
+    assert versus_cff.cff_name("") == "contingent-ff"
+    assert versus_cff.cff_name(" -h  1 ") == "contingent-ff -h 1"
+    assert versus_cff.cff_argv("cff", "d", "p", "-h 1") == ["cff", "-h", "1", "-o", "d", "-f", "p"]
+
+
 def test_classics_on_the_command_line_stands_for_every_classic_family():
     assert chosen_families(["classics", "btcs"]) == sorted(CLASSICS)
     assert chosen_families(["find-person", "classics"])[0] == "find-person"
@@ -120,9 +131,11 @@ def test_classics_on_the_command_line_stands_for_every_classic_family():
 
 def test_the_command_prints_json_rows_for_both_planners(tmp_path, capsys):
     code = main(["bench", "planner", "--family", "wumpus", "--sizes", "2", "--json",
-                 "--time-limit", "60", "--against-cff", str(tmp_path / "absent")])
+                 "--time-limit", "60", "--against-cff", str(tmp_path / "absent"),
+                 "--cff-options=-h 2"])
     out = json.loads(capsys.readouterr().out)
     assert code == 0
     (row,) = out["rows"]
+    assert list(row["runs"]) == ["carebook", "contingent-ff -h 2"]
     assert row["runs"]["carebook"]["status"] == "solved"
-    assert row["runs"]["contingent-ff"]["status"] == versus_cff.NOT_INSTALLED
+    assert row["runs"]["contingent-ff -h 2"]["status"] == versus_cff.NOT_INSTALLED

@@ -94,6 +94,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "whole processes, alternating, each capped at --time-limit; "
                              "print solved / time / plan size for both, both plans "
                              "validated (never required: 'not installed' if PATH is none)")
+    parser.add_argument("--cff-options", action="append", metavar="OPTIONS",
+                        help="with --against-cff: one Contingent-FF configuration, as "
+                             "--cff-options='-h 1' (repeatable, each its own column; "
+                             "default: its preset and '-h 1')")
     parser.add_argument("--repeats", type=arguments.count(1, 9), default=1, metavar="N",
                         help="with --against-cff: runs of each solved instance, median "
                              "time (default 1)")
@@ -221,8 +225,9 @@ def run_against_cff(args: argparse.Namespace, families: list[str]) -> int:
     from carebook.bench import versus_cff
 
     echo = None if args.json else (lambda line: print(line, flush=True))
+    configurations = tuple(args.cff_options or versus_cff.CFF_CONFIGURATIONS)
     rows = versus_cff.compare(ALL_FAMILIES, families, args.sizes, args.against_cff,
-                              args.time_limit, args.repeats, echo)
+                              args.time_limit, args.repeats, echo, configurations)
     summary = versus_cff.format_summary(rows)
     if args.json:
         print(json.dumps({"against_cff": args.against_cff, "time_limit": args.time_limit,

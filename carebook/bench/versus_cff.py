@@ -57,8 +57,8 @@ def carebook_argv(domain: Path, problem: Path, cap: float) -> list[str]:
             "--format", "cff", "--time-limit", f"{cap:g}"]
 
 
-def cff_argv(binary: str, domain: Path, problem: Path) -> list[str]:
-    return [str(binary), "-o", str(domain), "-f", str(problem)]
+def cff_argv(binary: str, domain: Path, problem: Path, options: str = "") -> list[str]:
+    return [str(binary), *options.split(), "-o", str(domain), "-f", str(problem)]
 
 
 def _timed(argv: list[str], cap: float) -> tuple[float, subprocess.CompletedProcess | None]:
@@ -106,21 +106,36 @@ def judge(planner: str, seconds: float, child: subprocess.CompletedProcess | Non
                "" if verdict.valid else "; ".join(verdict.problems[:2]))
 
 
+#: Contingent-FF's configurations run by default: the binary's preset heuristic (``-h 3``,
+#: FF's relaxed plan taking every unknown as true) and ``-h 1`` (the implication-graph
+#: heuristic of Hoffmann & Brafman's paper).  Neither wins everywhere on the classics.
+CFF_CONFIGURATIONS = ("", "-h 1")
+
+
+def cff_name(options: str) -> str:
+    """The column of one Contingent-FF configuration: ``contingent-ff -h 1``."""
+    return " ".join(("contingent-ff", *options.split()))
+
+
 def side_by_side(family: Family, size: int, cff: str | None, cap: float,
-                 repeats: int = 1, skip: frozenset[str] = frozenset()) -> dict[str, Run]:
+                 repeats: int = 1, skip: frozenset[str] = frozenset(),
+                 configurations: tuple[str, ...] = CFF_CONFIGURATIONS) -> dict[str, Run]:
     """Both planners on one instance, ``repeats`` times each, alternating who goes first.
 
-    ``seconds`` is the median over the repeats; a planner that is not solved on its
-    first run is not repeated.  A planner named in ``skip`` is not run (status
-    ``skipped``: it failed on a smaller size).
+    Contingent-FF runs once per configuration (its command-line options, e.g.
+    ``"-h 1"``), each its own column.  ``seconds`` is the median over the repeats; a
+    planner not solved on its first run is not repeated.  A planner named in ``skip``
+    is not run (status ``skipped``: it failed on a smaller size).
     """
     domain_text, problem_text = family.domain_text, family.problem_text(size)
-    planners = ["carebook", "contingent-ff"]
+    options = {cff_name(o): o for o in configurations}
+    planners = ["carebook", *options]
     times: dict[str, list[float]] = {p: [] for p in planners}
     runs: dict[str, Run] = {}
     if not installed(cff):
-        runs["contingent-ff"] = Run("contingent-ff", NOT_INSTALLED,
-                                    note=f"{cff!r} is no executable file" if cff else "")
+        for name in options:
+            runs[name] = Run(name, NOT_INSTALLED,
+                             note=f"{cff!r} is no executable file" if cff else "")
     for planner in skip:
         runs.setdefault(planner, Run(planner, "skipped", note="failed at a smaller size"))
     with tempfile.TemporaryDirectory(prefix="carebook-versus-") as folder:
@@ -133,7 +148,7 @@ def side_by_side(family: Family, size: int, cff: str | None, cap: float,
                 if planner in runs and (repeat == 0 or not runs[planner].solved):
                     continue
                 argv = (carebook_argv(domain, problem, cap) if planner == "carebook"
-                        else cff_argv(str(cff), domain, problem))
+                        else cff_argv(str(cff), domain, problem, options[planner]))
                 seconds, child = _timed(argv, cap)
                 if repeat == 0:
                     runs[planner] = judge(planner, seconds, child, domain_text,
@@ -159,14 +174,16 @@ def largest_within(rows: list[dict], limit: float) -> dict[tuple[str, str], int 
 
 
 def compare(families: dict[str, Family], names: list[str], sizes: list[int],
-            cff: str | None, cap: float, repeats: int, echo=None) -> list[dict]:
+            cff: str | None, cap: float, repeats: int, echo=None,
+            configurations: tuple[str, ...] = CFF_CONFIGURATIONS) -> list[dict]:
     """Every family at every size, side by side; a planner that fails is not run on
     larger sizes of that family (its later rows say ``skipped``)."""
     rows = []
     for name in names:
         failed: set[str] = set()
         for size in sizes:
-            runs = side_by_side(families[name], size, cff, cap, repeats, frozenset(failed))
+            runs = side_by_side(families[name], size, cff, cap, repeats, frozenset(failed),
+                                configurations)
             failed |= {p for p, r in runs.items()
                        if r.status not in ("solved", "skipped", NOT_INSTALLED)}
             row = {"family": name, "size": size,
@@ -193,12 +210,13 @@ def format_summary(rows: list[dict]) -> str:
     """The README's table: the largest size each planner solves within 10 s and 60 s."""
     ten, sixty = largest_within(rows, 10.0), largest_within(rows, 60.0)
     families = list(dict.fromkeys(row["family"] for row in rows))
+    planners = list(dict.fromkeys(p for row in rows for p in row["runs"]))
     tried = {f: [r["size"] for r in rows if r["family"] == f] for f in families}
-    lines = ["| family | sizes tried | carebook ≤ 10 s | carebook ≤ 60 s "
-             "| Contingent-FF ≤ 10 s | Contingent-FF ≤ 60 s |",
-             "|---|---|---|---|---|---|"]
+    head = " | ".join(f"{p} ≤ {limit} s" for p in planners for limit in (10, 60))
+    lines = [f"| family | sizes tried | {head} |",
+             "|---|---|" + "---|" * (2 * len(planners))]
     for f in families:
-        cells = [_cell(rows, table, f, planner) for planner in ("carebook", "contingent-ff")
+        cells = [_cell(rows, table, f, planner) for planner in planners
                  for table in (ten, sixty)]
         lines.append(f"| {f} | {','.join(map(str, tried[f]))} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
