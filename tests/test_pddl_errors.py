@@ -115,7 +115,15 @@ def test_fig9_template_with_the_variable_fixed_stops_at_the_next_one() -> None:
      "unexpected ':pre', expected ':effect', ':observe', ':parameters', ':precondition' "
      "or ')'"),
     ("(define (domain d)\n  (:action a\n    :precondition (^= ?x ?y)))",
-     "unexpected character '=', expected ')' or a name"),
+     "equality '(= ...)' is not supported: the dialect has no built-in predicates; state "
+     "the pairs in a static predicate of the problem instead (e.g. (different a b) in "
+     ":init)"),
+    ("(define (domain d)\n  (:action a\n    :precondition (not ( ^= ?x ?y))))",
+     "equality '(= ...)' is not supported: the dialect has no built-in predicates; state "
+     "the pairs in a static predicate of the problem instead (e.g. (different a b) in "
+     ":init)"),
+    ("(define (domain d)\n  (:action a\n    :precondition (p ^= ?y)))",
+     "unexpected character '=', expected ')', a name or a variable such as ?x"),
     ("(define (domain d)) ^x", "unexpected name 'x', expected the end of the file"),
     ("(define (^problem p))",
      "unexpected 'problem', expected 'domain' (this is a problem, not a domain)"),

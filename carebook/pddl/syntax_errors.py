@@ -90,6 +90,11 @@ def syntax_error(err: UnexpectedInput, text: str, file: str, start: str) -> Pddl
         )
     if isinstance(err, UnexpectedCharacters):
         char = text[err.pos_in_stream] if 0 <= err.pos_in_stream < len(text) else "?"
+        if char == "=" and text[:err.pos_in_stream].rstrip().endswith("("):
+            return PddlError(  # CLG's and IPC files write (not (= ?a ?b)) in preconditions
+                "equality '(= ...)' is not supported: the dialect has no built-in "
+                "predicates; state the pairs in a static predicate of the problem instead "
+                "(e.g. (different a b) in :init)", file, err.line, err.column)
         return PddlError(
             f"unexpected character {char!r}, expected {_expected(err.allowed or set())}",
             file, err.line, err.column,
