@@ -95,6 +95,17 @@ def test_a_stand_in_planner_runs_as_a_whole_process_and_is_validated(tmp_path):
     assert runs["carebook"].nodes == runs["contingent-ff"].nodes
 
 
+def test_a_planner_that_computes_past_the_cpu_cap_is_stopped_as_a_timeout(tmp_path):
+    script = tmp_path / "busy-cff"
+    script.write_text(f"#!{sys.executable}\nwhile True:\n    pass\n", encoding="utf-8")
+    script.chmod(0o755)
+    runs = versus_cff.side_by_side(CLASSICS["btcs"], 1, str(script), cap=1,
+                                   configurations=("",))
+    assert runs["contingent-ff"].status == "timeout"
+    assert "CPU cap" in runs["contingent-ff"].note
+    assert runs["carebook"].solved  # well within a second of CPU
+
+
 def test_the_summary_takes_the_largest_size_within_each_limit():
     def row(size, carebook, cff):
         return {"family": "doors", "size": size, "runs": {

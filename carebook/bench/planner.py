@@ -91,7 +91,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "(on stderr with --json)")
     parser.add_argument("--against-cff", metavar="PATH",
                         help="also run Contingent-FF (the binary at PATH) and carebook as "
-                             "whole processes, alternating, each capped at --time-limit; "
+                             "whole processes, alternating, each capped at --time-limit "
+                             "seconds of CPU; "
                              "print solved / time / plan size for both, both plans "
                              "validated (never required: 'not installed' if PATH is none)")
     parser.add_argument("--cff-options", action="append", metavar="OPTIONS",
@@ -233,7 +234,8 @@ def run_against_cff(args: argparse.Namespace, families: list[str]) -> int:
         print(json.dumps({"against_cff": args.against_cff, "time_limit": args.time_limit,
                           "rows": rows}, indent=2))
     else:
-        print(f"\nlargest size solved (whole process, capped at {args.time_limit:g} s):")
+        print(f"\nlargest size solved within 10 s and 60 s of CPU (whole process, capped at "
+              f"{args.time_limit:g} s of CPU):")
         print(summary)
     invalid = [r for row in rows for r in row["runs"].values() if r["status"] == "invalid"]
     return 1 if any(r["planner"] == "carebook" for r in invalid) else 0

@@ -3,11 +3,17 @@
 Both planners run as whole processes on the same instance files -- ``python -m carebook
 plan DOMAIN PROBLEM --format cff`` and ``PATH -o DOMAIN -f PROBLEM`` (Hoffmann &
 Brafman 2005's Contingent-FF) --, alternating which one goes first from run to run, each
-killed at the time cap.  Both print a plan in Contingent-FF's layered format; both
+stopped at the time cap.  Both print a plan in Contingent-FF's layered format; both
 plans are read back with :func:`carebook.planner.cff.read_cff` and checked with
 :func:`carebook.planner.validate`, the same code for both, so a plan counts as solved
 only when it is valid.  Contingent-FF is never required: when ``PATH`` is no
 executable file its columns say "not installed".
+
+Time is each process's CPU time (user + system, from the operating system's account of
+its children), and the cap is a CPU-time limit (``RLIMIT_CPU``): on a shared machine --
+this one has 2 cores and often a load of 10 -- wall time measures the neighbours as
+much as the planner.  Wall time is kept beside it, and a wall cap of
+:data:`WALL_FACTOR` times the CPU cap stops a process that waits instead of computing.
 
 Plan size is counted on the plan as read back, for both planners alike: its nodes
 (steps with equal action and equal sons shared, so a tree and the DAG it folds into
@@ -16,18 +22,24 @@ count the same) and its longest branch in steps.
 
 from __future__ import annotations
 
+import math
 import os
+import resource
+import signal
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from carebook.planner.families import Family
 
 NOT_INSTALLED = "not installed"
+#: a process is also stopped after this many times the CPU cap in wall time
+WALL_FACTOR = 4
 
 
 @dataclass
@@ -35,8 +47,9 @@ class Run:
     """One planner on one instance: its status, wall seconds (median) and plan size."""
 
     planner: str
-    status: str  # solved | timeout | unsolvable | failed | invalid | not installed
-    seconds: float | None = None
+    status: str  # solved | timeout | unsolvable | failed | invalid | not installed | skipped
+    seconds: float | None = None  # [s] CPU time of the process (median of the repeats)
+    wall_seconds: float | None = None  # [s] its wall time
     nodes: int | None = None
     steps: int | None = None
     valid: bool | None = None
@@ -53,35 +66,69 @@ def installed(path: str | None) -> bool:
 
 
 def carebook_argv(domain: Path, problem: Path, cap: float) -> list[str]:
+    """``carebook plan``; its own (wall-clock) limit is the wall cap: the CPU cap rules."""
     return [sys.executable, "-m", "carebook", "plan", str(domain), str(problem),
-            "--format", "cff", "--time-limit", f"{cap:g}"]
+            "--format", "cff", "--time-limit", f"{WALL_FACTOR * cap:g}"]
 
 
 def cff_argv(binary: str, domain: Path, problem: Path, options: str = "") -> list[str]:
     return [str(binary), *options.split(), "-o", str(domain), "-f", str(problem)]
 
 
-def _timed(argv: list[str], cap: float) -> tuple[float, subprocess.CompletedProcess | None]:
-    """Run ``argv``; wall seconds and the finished process, ``None`` if the cap killed it."""
-    started = time.perf_counter()
+@dataclass
+class Timing:
+    """How long one process ran: CPU seconds (user + system) and wall seconds."""
+
+    cpu: float
+    wall: float
+
+
+def _cpu_cap(cap: float) -> Callable[[], None]:
+    """Limit the child to ``cap`` CPU seconds (SIGXCPU, then SIGKILL one second later)."""
+    seconds = max(1, math.ceil(cap))
+
+    def limit() -> None:
+        resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 1))
+    return limit
+
+
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def _timed(argv: list[str], cap: float) -> tuple[Timing, subprocess.CompletedProcess | None]:
+    """Run ``argv`` under the CPU cap; its timing and the finished process, ``None`` if a
+    cap stopped it."""
+    before, started = _children_cpu(), time.perf_counter()
     try:
         child = subprocess.run(argv, capture_output=True, text=True, errors="replace",
-                               timeout=cap)
-    except subprocess.TimeoutExpired:
-        return time.perf_counter() - started, None
-    return time.perf_counter() - started, child
+                               timeout=WALL_FACTOR * cap + 5, preexec_fn=_cpu_cap(cap))
+    except subprocess.TimeoutExpired:  # run() has killed and reaped it
+        child = None
+    timing = Timing(_children_cpu() - before, time.perf_counter() - started)
+    if child is not None and child.returncode in (-signal.SIGXCPU, -signal.SIGKILL):
+        child = None
+    return timing, child
 
 
-def judge(planner: str, seconds: float, child: subprocess.CompletedProcess | None,
+def judge(planner: str, timing: Timing | float, child: subprocess.CompletedProcess | None,
           domain_text: str, problem_text: str, cap: float) -> Run:
-    """Read the plan a finished process printed and validate it in every initial world."""
+    """Read the plan a finished process printed and validate it in every initial world.
+
+    ``timing``: a :class:`Timing`, or CPU seconds alone.
+    """
     from carebook.errors import CarebookError
     from carebook.pddl.parser import parse_domain, parse_problem
     from carebook.planner import ground, validate
     from carebook.planner.cff import HEADER, read_cff
 
+    if not isinstance(timing, Timing):
+        timing = Timing(timing, timing)
+    seconds, wall = timing.cpu, round(timing.wall, 3)
     if child is None:
-        return Run(planner, "timeout", note=f"killed at the {cap:g} s cap")
+        return Run(planner, "timeout", wall_seconds=wall,
+                   note=f"stopped at the {cap:g} s CPU cap")
     out = child.stdout or ""
     if HEADER not in out.lower():
         said = [line.strip() for text in (child.stdout, child.stderr) if text
@@ -89,19 +136,19 @@ def judge(planner: str, seconds: float, child: subprocess.CompletedProcess | Non
         last = said[-1] if said else f"exit status {child.returncode}, no output"
         lowered = (out + (child.stderr or "")).lower()
         if "unsolvable" in lowered or "no plan" in lowered:
-            return Run(planner, "unsolvable", round(seconds, 3), note=last)
+            return Run(planner, "unsolvable", round(seconds, 3), wall, note=last)
         if "time limit" in lowered or "timeout" in lowered or "gave up" in lowered:
-            return Run(planner, "timeout", round(seconds, 3), note=last)
-        return Run(planner, "failed", round(seconds, 3), note=last)
+            return Run(planner, "timeout", round(seconds, 3), wall, note=last)
+        return Run(planner, "failed", round(seconds, 3), wall, note=last)
     domain = parse_domain(domain_text, "<domain>")
     problem = parse_problem(problem_text, "<problem>", domain=domain)
     task = ground(domain, problem)
     try:
         graph = read_cff(out[out.lower().index(HEADER):], task, f"<{planner} plan>")
     except CarebookError as error:
-        return Run(planner, "invalid", round(seconds, 3), valid=False, note=str(error))
+        return Run(planner, "invalid", round(seconds, 3), wall, valid=False, note=str(error))
     verdict = validate(graph, domain, problem, task=task)
-    return Run(planner, "solved" if verdict.valid else "invalid", round(seconds, 3),
+    return Run(planner, "solved" if verdict.valid else "invalid", round(seconds, 3), wall,
                len(graph), graph.height(), verdict.valid,
                "" if verdict.valid else "; ".join(verdict.problems[:2]))
 
@@ -130,7 +177,7 @@ def side_by_side(family: Family, size: int, cff: str | None, cap: float,
     domain_text, problem_text = family.domain_text, family.problem_text(size)
     options = {cff_name(o): o for o in configurations}
     planners = ["carebook", *options]
-    times: dict[str, list[float]] = {p: [] for p in planners}
+    times: dict[str, list[Timing]] = {p: [] for p in planners}
     runs: dict[str, Run] = {}
     if not installed(cff):
         for name in options:
@@ -149,20 +196,21 @@ def side_by_side(family: Family, size: int, cff: str | None, cap: float,
                     continue
                 argv = (carebook_argv(domain, problem, cap) if planner == "carebook"
                         else cff_argv(str(cff), domain, problem, options[planner]))
-                seconds, child = _timed(argv, cap)
+                timing, child = _timed(argv, cap)
                 if repeat == 0:
-                    runs[planner] = judge(planner, seconds, child, domain_text,
+                    runs[planner] = judge(planner, timing, child, domain_text,
                                           problem_text, cap)
                 if runs[planner].solved:
-                    times[planner].append(seconds)
+                    times[planner].append(timing)
     for planner, run in runs.items():
         if run.solved and times[planner]:
-            run.seconds = round(statistics.median(times[planner]), 3)
+            run.seconds = round(statistics.median(t.cpu for t in times[planner]), 3)
+            run.wall_seconds = round(statistics.median(t.wall for t in times[planner]), 3)
     return {p: runs[p] for p in planners}
 
 
 def largest_within(rows: list[dict], limit: float) -> dict[tuple[str, str], int | None]:
-    """``{(family, planner): largest size solved within limit seconds}`` (None: none)."""
+    """``{(family, planner): largest size solved within limit CPU seconds}`` (None: none)."""
     best: dict[tuple[str, str], int | None] = {}
     for row in rows:
         for planner, run in row["runs"].items():
@@ -198,7 +246,8 @@ def format_row(row: dict) -> str:
     cells = []
     for planner, run in row["runs"].items():
         if run["status"] == "solved":
-            cells.append(f"{planner} solved {run['seconds']:>7.2f} s "
+            cells.append(f"{planner} solved {run['seconds']:>7.2f} s CPU "
+                         f"({run['wall_seconds']:.2f} s wall) "
                          f"nodes {run['nodes']:>5} steps {run['steps']:>4} valid")
         else:
             note = f" ({run['note']})" if run["note"] else ""
