@@ -57,6 +57,12 @@ def closet_in_the_living_room(data) -> None:
      "is inside the furniture 'kitchen_table' (a table)"),
     (lambda d: d["robot"].update(start=[1.0, 6.9, 0.0]), "robot.start",
      "is inside the furniture 'bed'"),
+    (lambda d: d["furniture"]["bed"].update(center=[1.0, 5.2]), "doors.hall_bedroom.leaf",
+     "the hinged leaf, open, runs into the furniture 'bed'"),
+    (lambda d: d["doors"]["kitchen_living"].update(at=[3.6, 3.5]),
+     "doors.kitchen_living.leaf", "the sliding leaf, open, leaves the room 'living_room'"),
+    (lambda d: d["doors"]["kitchen_living"].update(leaf="revolving"),
+     "doors.kitchen_living.leaf", "expected one of hinged, sliding, true or false"),
     (lambda d: d["furniture"]["sofa"].update(size=[90, 0.8, 0.45]), "furniture.sofa.size",
      "90 m x 0.8 m at (5.0, 7.5) does not fit in its room 'living_room' (4 m x 4.5 m)"),
 ])

@@ -3,7 +3,8 @@
 :mod:`carebook.home.layout_schema` checks each field on its own; these check that the
 parts fit together into a house: rooms and the house at most :data:`MAX_SIDE` a side,
 rooms that do not overlap, each sharing a wall with another and each with a door,
-doors that fit their wall and open between their two rooms, furniture that fits inside
+doors that fit their wall and open between their two rooms, door leaves that open
+inside their room clear of furniture and other doors, furniture that fits inside
 its room, objects on their furniture, colours from 0 to 1, the charging station and the
 robot's start inside a room and none of them (nor the person's start) inside a piece of
 furniture, and a door path from the charging station to the room where the person
@@ -17,6 +18,7 @@ import math
 from collections.abc import Callable
 from typing import NoReturn
 
+from carebook.home.doors import leaf_box, swing_room
 from carebook.home.layout import (
     MAX_COORDINATE,
     MAX_SIDE,
@@ -65,6 +67,7 @@ def check_layout(layout: Layout) -> None:
     _check_rooms_fit(layout, fail)
     for door in layout.doors.values():
         _check_door(layout, door, fail)
+        _check_leaf(layout, door, fail)
     _check_things(layout, fail)
     starts = (("charging_station.at", layout.charging_station[:2]),
               ("robot.start", layout.robot_start[:2]))
@@ -185,6 +188,37 @@ def _check_door(layout: Layout, door: Door, fail: _Fail) -> None:
         if sides != set(door.between):
             fail(field_name("doors", door.name, "at"), f"the door opens between "
                  f"{sorted(sides)}, not between {sorted(door.between)}")
+
+
+def _check_leaf(layout: Layout, door: Door, fail: _Fail) -> None:
+    """An open leaf stays inside the room it opens into, clear of the furniture, and a
+    sliding one runs along wall, not across another door's gap."""
+    if not door.leaf:
+        return
+    room = swing_room(layout, door)
+    if room not in layout.rooms:  # a leaf between two outsides cannot be parsed
+        return
+    box = leaf_box(layout, door, True)
+    (cx, cy), (hx, hy) = box.center, box.half
+    x0, y0, x1, y1 = layout.rooms[room].rect
+    slack = layout.walls.thickness  # a sliding leaf stands just off the wall line
+    where = field_name("doors", door.name, "leaf")
+    if cx - hx < x0 - slack or cx + hx > x1 + slack or cy - hy < y0 - slack or (
+            cy + hy > y1 + slack):
+        fail(where, f"the {door.kind} leaf, open, leaves the room {room!r} (it needs "
+                    f"{door.width:g} m of wall beside the door); try the other kind")
+    for name, item in layout.furniture.items():
+        xs, ys = zip(*item.footprint(), strict=True)
+        if (min(xs) < cx + hx and cx - hx < max(xs) and min(ys) < cy + hy
+                and cy - hy < max(ys)):
+            fail(where, f"the {door.kind} leaf, open, runs into the furniture {name!r}")
+    along = 0 if door.axis == "x" else 1
+    for other in layout.doors.values():
+        if other.name == door.name or other.axis != door.axis or abs(
+                other.at[1 - along] - door.at[1 - along]) > 1e-6:
+            continue
+        if abs(other.at[along] - box.center[along]) < (other.width + door.width) / 2:
+            fail(where, f"the {door.kind} leaf, open, stands across the door {other.name!r}")
 
 
 def _check_things(layout: Layout, fail: _Fail) -> None:
