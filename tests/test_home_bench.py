@@ -30,6 +30,8 @@ class TickingClock:
         self.calls += 1
         return self.calls * self.tick
 
+    process_time = perf_counter  # CPU time ticks the same way
+
 
 @pytest.mark.parametrize(("tick", "meets"), [(0.25, False), (0.001, True)])
 def test_bench_home_reports_its_figures(capsys: pytest.CaptureFixture,
@@ -44,6 +46,8 @@ def test_bench_home_reports_its_figures(capsys: pytest.CaptureFixture,
     assert figures["build_s"] == {"default": pytest.approx(tick), "apartment": pytest.approx(tick)}
     assert figures["steps_per_s"] == pytest.approx(50 / tick)  # 50 steps in one tick
     assert figures["sim_seconds_per_s"] == pytest.approx(50 * HomeOptions().dt / tick)
+    assert figures["raw_steps_per_s"] == pytest.approx(50 / tick)  # the bare physics steps
+    assert figures["step_ratio"] == pytest.approx(1.0)
     assert figures["camera_frame_ms"] == pytest.approx(1000 * tick)  # milliseconds
     assert figures["laser_scan_ms"] == pytest.approx(1000 * tick)
     assert figures["evening_4h_s"] == pytest.approx(tick)  # seconds, the whole evening
@@ -52,7 +56,20 @@ def test_bench_home_reports_its_figures(capsys: pytest.CaptureFixture,
     # the documented targets: every build within 1 s and at least 1,000 steps a second
     assert figures["meets_targets"] is meets
     assert figures["meets_targets"] is (max(figures["build_s"].values()) <= 1.0
-                                        and figures["steps_per_s"] >= 1000)
+                                        and figures["steps_per_s"] >= 1000
+                                        and figures["step_ratio"] <= 1.5)
+
+
+def test_bench_home_misses_its_target_when_a_home_step_costs_too_much(
+        capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Fast enough in steps/s but 2x a bare physics step: the ratio target is not met."""
+    clock = TickingClock(0.001)
+    monkeypatch.setattr(bench_home, "time", clock)
+    monkeypatch.setattr(bench_home, "_raw_physics", lambda home, steps: 0.0005)
+    assert main(["bench", "home", "--json", "--steps", "50"]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    assert figures["step_ratio"] == pytest.approx(2.0)
+    assert figures["steps_per_s"] >= 1000 and figures["meets_targets"] is False
 
 
 def test_bench_home_json_is_all_that_is_printed() -> None:
@@ -64,8 +81,12 @@ def test_bench_home_json_is_all_that_is_printed() -> None:
     assert figures["seed"] == 0 and figures["steps_per_s"] > 0
     assert figures["sim_seconds_per_s"] == pytest.approx(figures["steps_per_s"]
                                                          * HomeOptions().dt)
+    assert figures["raw_steps_per_s"] > 0
+    assert figures["step_ratio"] == pytest.approx(figures["raw_steps_per_s"]
+                                                  / figures["steps_per_s"])
     assert figures["meets_targets"] is (max(figures["build_s"].values()) <= 1.0
-                                        and figures["steps_per_s"] >= 1000)
+                                        and figures["steps_per_s"] >= 1000
+                                        and figures["step_ratio"] <= 1.5)
     assert "pybullet build time" not in proc.stdout + proc.stderr
 
 

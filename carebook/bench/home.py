@@ -1,9 +1,12 @@
 """``carebook bench home`` — how fast the simulated home builds, steps and renders.
 
 Figures: build time per layout (target ≤ 1 s), simulation steps per second with the
-robot driving and the person walking (target ≥ 1,000), laser scan time and RGB-D
-camera frame time (TinyRenderer, DIRECT mode).  Wall-clock time is measured here with
-``perf_counter`` only; the simulation itself never reads it.
+robot driving and the person walking (target ≥ 1,000), the same number of bare
+``pybullet.stepSimulation`` calls on the same world and the ratio of the two (target: a
+home step within 1.5× a bare physics step), laser scan time and RGB-D camera frame
+time (TinyRenderer, DIRECT mode).  Steps are timed in this process's CPU time
+(``process_time``: the machine may be shared); the other figures in wall-clock time
+(``perf_counter``).  The simulation itself never reads either.
 """
 
 from __future__ import annotations
@@ -19,7 +22,8 @@ from carebook.commands import arguments
 
 HELP = "time the simulated home: build, steps/s with robot and person moving, camera frame"
 TARGET_BUILD = 1.0  # [s]
-TARGET_STEPS = 1000.0  # [steps/s]
+TARGET_STEPS = 1000.0  # [steps/s] of CPU time
+TARGET_RATIO = 1.5  # a home step / a bare physics step of the same world (CPU time)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -50,7 +54,7 @@ def measure(seed: int = 0, steps: int | None = None) -> dict:
         home.robot.drive(0.3, 0.4)  # a circle in the hall
         home.robot.set_joint_positions({"turntable_joint": 1.5, "elevation_joint": 0.4},
                                        teleport=False)
-        t0, k, swing = time.perf_counter(), 0, 1.5
+        t0, k, swing = time.process_time(), 0, 1.5
         for i in range(steps):
             if not home.person.busy:
                 home.person.start(f"visit:{spots[k % len(spots)]}")
@@ -59,10 +63,12 @@ def measure(seed: int = 0, steps: int | None = None) -> dict:
                 swing = -swing
                 home.robot.set_joint_positions({"turntable_joint": swing}, teleport=False)
             home.step()
-        elapsed = time.perf_counter() - t0
+        elapsed = time.process_time() - t0
         figures["steps_per_s"] = steps / elapsed
         figures["sim_seconds_per_s"] = steps * home.options.dt / elapsed
         figures["person_walks"] = k
+        figures["raw_steps_per_s"] = steps / _raw_physics(home, steps)
+        figures["step_ratio"] = figures["raw_steps_per_s"] / figures["steps_per_s"]
         figures["camera_frame_ms"] = _median_ms(lambda: home.robot.camera_image(home.clock.now),
                                                 3 if small else 10)
         figures["camera_size"] = [home.robot.options.camera_width,
@@ -75,8 +81,24 @@ def measure(seed: int = 0, steps: int | None = None) -> dict:
         figures["evening_4h_s"] = time.perf_counter() - t0
         figures["evening_events"] = len(home.hub.events)
     figures["meets_targets"] = bool(max(figures["build_s"].values()) <= TARGET_BUILD
-                                    and figures["steps_per_s"] >= TARGET_STEPS)
+                                    and figures["steps_per_s"] >= TARGET_STEPS
+                                    and figures["step_ratio"] <= TARGET_RATIO)
     return figures
+
+
+def _raw_physics(home: object, steps: int) -> float:
+    """CPU seconds of ``steps`` bare ``pybullet.stepSimulation`` calls on the home's own
+    world (same bodies, the robot's joints settled at their targets, nothing else run):
+    what a home step costs at the least."""
+    from carebook.home.bullet import pb
+
+    robot = home.robot
+    robot.stop()
+    robot.set_joint_positions(robot.joint_positions())  # at rest: the motors only hold them
+    t0 = time.process_time()
+    for _ in range(steps):
+        pb.stepSimulation(physicsClientId=home.client)
+    return time.process_time() - t0
 
 
 def _median_ms(call: Callable[[], object], repeats: int) -> float:
@@ -98,6 +120,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"build {layout:<10} {seconds * 1000:8.1f} ms   (target <= {TARGET_BUILD:.0f} s)")
     print(f"steps/s (robot + person moving) {figures['steps_per_s']:8.0f}"
           f"   (target >= {TARGET_STEPS:.0f}; {figures['sim_seconds_per_s']:.0f}x real time)")
+    print(f"bare physics steps/s            {figures['raw_steps_per_s']:8.0f}"
+          f"   (a home step costs {figures['step_ratio']:.2f}x one; target <= {TARGET_RATIO})")
     w, h = figures["camera_size"]
     print(f"camera frame {w}x{h}        {figures['camera_frame_ms']:8.1f} ms")
     print(f"laser scan (360 rays)           {figures['laser_scan_ms']:8.2f} ms")

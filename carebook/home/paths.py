@@ -43,7 +43,15 @@ class RouteGraph:
         r = self.options.person_radius
         self._blocks = [self._grown(f.footprint(), r) for f in layout.furniture.values()]
         self._check = [self._grown(f.footprint(), r * 0.8) for f in layout.furniture.values()]
+        corners = (np.array(self._check, dtype=float) if self._check  # (polygons, corners, 2)
+                   else np.zeros((0, 4, 2)))
+        ahead = np.roll(corners, -1, axis=1)  # edge i runs from corner i to corner i + 1
+        #: ``(x0, y0, x1, y1)``, each ``(polygons, edges)``: the grown furniture's edges.
+        self._edges = (corners[..., 0], corners[..., 1], ahead[..., 0], ahead[..., 1])
         self.graph = nx.Graph()
+        #: The door crossed by each door-crossing edge, both ways (a plain dict: the
+        #: person asks it every step, and networkx's edge views are slow to look up).
+        self.door_edges: dict[tuple[tuple[float, float], tuple[float, float]], str] = {}
         self._nodes: dict[str, list[tuple[float, float]]] = {}
         for door in layout.doors.values():
             nx_, ny_ = door.normal
@@ -51,6 +59,7 @@ class RouteGraph:
             a = (door.at[0] - c * nx_, door.at[1] - c * ny_)
             b = (door.at[0] + c * nx_, door.at[1] + c * ny_)
             self.graph.add_edge(a, b, weight=2 * c, door=door.name)
+            self.door_edges[a, b] = self.door_edges[b, a] = door.name
             for p in (a, b):
                 self._nodes.setdefault(layout.room_at(*p), []).append(p)
         for block in self._blocks:
@@ -83,11 +92,11 @@ class RouteGraph:
     def clear(self, p: tuple[float, float], q: tuple[float, float]) -> bool:
         """True if the straight segment p→q misses all furniture."""
         n = max(2, int(math.dist(p, q) / self.options.sample_step) + 1)
-        for t in np.linspace(0.0, 1.0, n):
-            x, y = p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])
-            if self.blocked(x, y):
-                return False
-        return True
+        t = np.linspace(0.0, 1.0, n)[:, None, None]
+        x, y = p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])
+        x0, y0, x1, y1 = self._edges  # every sample against every edge at once
+        inside = np.all((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0) >= 0, axis=2)
+        return not inside.any()
 
     def route(self, start: tuple[float, float], goal: tuple[float, float]) -> list[tuple]:
         """Waypoints from ``start`` to ``goal`` (both included).

@@ -318,17 +318,20 @@ class Person:
             act.label = str(act.target)
         speed = self.behaviour.walk_speed
         while act.path and budget > 0:
-            target = np.asarray(act.path[0], dtype=float)
-            door = self.home.door_between(tuple(self.position), tuple(target))
+            # (plain floats: numpy on 2-vectors cost more than the walk itself)
+            tx, ty = float(act.path[0][0]), float(act.path[0][1])
+            x, y = float(self.position[0]), float(self.position[1])
+            door = self.home.door_between((x, y), (tx, ty))
             if door is not None and not self.home.door_open(door):
                 self.queue.appendleft(_Action("door", (door, True), 2.0))
                 return budget
-            delta = target - self.position
-            dist = float(np.hypot(*delta))
+            dx, dy = tx - x, ty - y
+            dist = float(np.hypot(dx, dy))  # (libm hypot, as before: same walk to the ulp)
             if dist > 1e-9:
-                self.yaw = math.atan2(delta[1], delta[0])
+                self.yaw = math.atan2(dy, dx)
             step = min(dist, speed * budget)
-            self.position = self.position + (delta / dist * step if dist > 1e-9 else 0.0)
+            if dist > 1e-9:
+                self.position = np.array([x + dx / dist * step, y + dy / dist * step])
             budget -= step / speed
             self.moving = self.moving or step > 0
             if dist - step <= 1e-9:

@@ -139,6 +139,7 @@ class Robot:
         self._force_limits: dict[str, float] = {}  # motor force limits set by skills
         self._targets = dict.fromkeys(self.joints, 0.0)
         self._q = dict.fromkeys(self.joints, 0.0)
+        self._joint_ids: list[int] | None = None  # ids in ``_q``'s order (batched resets)
         self._pose = np.array(self.start, dtype=float)
         self.command = (0.0, 0.0)  # (v [m/s], omega [rad/s])
         for tip in FINGERTIPS:  # soft pads: a stiff arm can touch a table without a spike
@@ -204,7 +205,8 @@ class Robot:
                 q = self._q[name]
                 if q != goal:
                     step = self._speeds[name] * dt
-                    self._q[name] = goal if abs(goal - q) <= step else q + np.sign(goal - q) * step
+                    self._q[name] = goal if abs(goal - q) <= step else q + math.copysign(step,
+                                                                                       goal - q)
             self._apply_kinematic()
         v, w = self.command
         if v == 0.0 and w == 0.0:
@@ -283,9 +285,13 @@ class Robot:
             self._q[name] = self._targets[name] if arrived or stalled else q
 
     def _apply_kinematic(self) -> None:
-        c = self.client
-        for name, q in self._q.items():
-            pb.resetJointState(self.body, self.joints[name], q, 0.0, physicsClientId=c)
+        """Put every joint at ``_q`` at rest, in one batched call (a per-joint
+        ``resetJointState`` loop cost ~10x more and dominated a home step)."""
+        if self._joint_ids is None:
+            self._joint_ids = [self.joints[n] for n in self._q]
+            self._rest = [[0.0]] * len(self._joint_ids)
+        pb.resetJointStatesMultiDof(self.body, self._joint_ids, [[q] for q in self._q.values()],
+                                    self._rest, physicsClientId=self.client)
 
     def _hold(self) -> None:
         ids = [self.joints[n] for n in self._targets]

@@ -208,7 +208,7 @@ class Home:
 
     def door_between(self, p: tuple, q: tuple) -> str | None:
         """The leaf door crossed by the route edge p→q, if any."""
-        door = self.routes.graph.edges.get((p, q), {}).get("door")
+        door = self.routes.door_edges.get((p, q))
         return door if door in self._open else None
 
     # -- obstacles the map does not know ------------------------------------------------------
