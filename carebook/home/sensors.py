@@ -71,9 +71,9 @@ class MotionSensor:
 
     def sees(self, x: float, y: float) -> bool:
         """True if the point ``(x, y)`` is inside the sensor's zone."""
-        if self.rect is not None:
-            x0, y0, x1, y1 = self.rect
-            return x0 <= x <= x1 and y0 <= y <= y1
+        rect = self.rect
+        if rect is not None:
+            return rect[0] <= x <= rect[2] and rect[1] <= y <= rect[3]
         cx, cy, r = self.disc
         return (x - cx) ** 2 + (y - cy) ** 2 <= r * r
 
@@ -83,7 +83,7 @@ class MotionSensor:
         if self.value == "active" and now - self.last_motion >= self.options.motion_timeout:
             self.value = "inactive"
             changes.append((self.last_motion + self.options.motion_timeout, "inactive"))
-        if any(self.sees(x, y) for x, y in movers):
+        if movers and any(self.sees(x, y) for x, y in movers):
             self.last_motion = now
             if self.value != "active":
                 self.value = "active"

@@ -370,7 +370,8 @@ class Home:
 
     def _poll(self) -> None:
         now = self.clock.now
-        movers = [tuple(self.person.position)] if self.person.moving else []
+        where = self.person.position  # (as floats: comparing numpy scalars is slow)
+        movers = [(float(where[0]), float(where[1]))] if self.person.moving else []
         if self.options.sensors.motion_detects_robot and self.robot.moving:
             movers.append(self.robot.base_pose()[:2])
         for sensor in self.sensors.values():
