@@ -21,6 +21,7 @@ def test_bench_navigation_reports_its_figures(capsys: pytest.CaptureFixture) -> 
     for layout in figures["layouts"].values():
         assert layout["first_plan_total_s"] == pytest.approx(
             layout["graph_build_s"] + layout["door_graph_build_s"] + layout["first_plan_s"])
+        assert layout["navigator_first_plan_s"] > 0  # what a user pays before moving
         rows, cols = layout["grid"]
         assert rows > 50 and cols > 50  # a home at 5 cm
         assert layout["gates"] > 0 and layout["regions"] >= 4  # the rooms and the outside

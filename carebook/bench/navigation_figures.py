@@ -40,9 +40,10 @@ def run_figures(args: argparse.Namespace) -> int:
             costmap = home_costmap(home)
             doors = list(home.layout.doors.values())
             places = _places(home)
-        timings, route = first_plan(costmap, places, doors)
+            timings, route = first_plan(costmap, places, doors)
+            navigator = navigator_first_plan(home, route)
         figures["layouts"][name] = {
-            "grid": list(costmap.shape), **timings,
+            "grid": list(costmap.shape), **timings, "navigator_first_plan_s": navigator,
             "replanning": replanning(costmap, route, doors, args.seed, args.insertions)}
     figures["dwa_step_ms"] = dwa_step_time(args.seed)
     if args.pairs:
@@ -96,6 +97,16 @@ def first_plan(costmap: Costmap, places: list[tuple[float, float]], doors: list[
                "route_m": graph.metres(path.cost), "gates": int(door_graph.gates.size),
                "regions": len(door_graph.regions)}
     return timings, (start, goal)
+
+
+def navigator_first_plan(home: object, route: tuple[int, int]) -> float:
+    """What a user pays before the robot moves: ``Navigator(home)`` (cost map, grid
+    graph, door graph, free-cell look-up) and its door-aware planner's first plan on
+    ``route`` — CPU seconds."""
+    t = _clock()
+    navigator = Navigator(home)
+    DoorAwarePlanner(navigator.graph, navigator.doors, *route).plan()
+    return _clock() - t
 
 
 def _timed(planner: DoorAwarePlanner | DStarLite, cells: np.ndarray, costs: np.ndarray
@@ -266,6 +277,8 @@ def _print(f: dict) -> None:
               f"{lay['door_graph_build_s'] * 1e3:.1f} ms + search {lay['first_plan_s'] * 1e3:.1f}"
               f" ms = {lay['first_plan_total_s'] * 1e3:.1f} ms (route {lay['route_m']:.2f} m;"
               " target ≤ 200 ms)")
+        print(f"  first plan as a user pays it: Navigator(home) + plan "
+              f"{lay['navigator_first_plan_s'] * 1e3:.1f} ms (target ≤ 200 ms)")
         for kind, r in lay["replanning"].items():
             print(f"  replan {kind:13s}: door-aware {r['planner_ms']:6.2f} ms"
                   f"  D* Lite {r['dstar_lite_ms']:6.2f} ms  A* {r['astar_ms']:6.2f} ms"

@@ -22,9 +22,11 @@ Succ(u)`` in the notation of Koenig & Likhachev (2002).
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import itertools
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -39,6 +41,24 @@ INF = math.inf
 _DR = np.array([dr for dr, _ in MOVES])
 _DC = np.array([dc for _, dc in MOVES])
 _STEP = np.where((_DR != 0) & (_DC != 0), DIAGONAL, ORTHOGONAL)
+
+
+@contextlib.contextmanager
+def _collector_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector while the adjacency lists are made.
+
+    ``tolist`` of an ``(n, 8)`` array makes ``n`` small lists; every few hundred of them
+    start a collection that walks every young object (and, now and then, the whole heap
+    of a process that has loaded pybullet and a home): most of the graph's build time.
+    Those lists hold numbers only, so they can never form a cycle to collect.
+    """
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 @dataclass(frozen=True)
@@ -92,11 +112,12 @@ class GridGraph:
         self.cols: list[int] = cols.tolist()
         every = np.arange(self.size)
         self._neighbours = np.stack([self._shift(every, *move) for move in MOVES], axis=1)
-        self._edge = self._edge_costs(rows, cols)
-        #: ``neighbours[u][k]``: the cell reached from ``u`` by ``MOVES[k]`` (-1 outside).
-        self.neighbours: list[list[int]] = self._neighbours.tolist()
-        #: ``edge_cost[u][k]``: cost of that move in cost units, ``inf`` if not allowed.
-        self.edge_cost: list[list[float]] = self._edge.tolist()
+        self._edge = self._all_edge_costs()
+        with _collector_paused():
+            #: ``neighbours[u][k]``: the cell reached from ``u`` by ``MOVES[k]`` (-1 outside).
+            self.neighbours: list[list[int]] = self._neighbours.tolist()
+            #: ``edge_cost[u][k]``: cost of that move in cost units, ``inf`` if not allowed.
+            self.edge_cost: list[list[float]] = self._edge.tolist()
         dr, dc = np.meshgrid(np.arange(self.shape[0]), np.arange(self.shape[1]), indexing="ij")
         lo, hi = np.minimum(dr, dc), np.maximum(dr, dc)
         self._octile = (ORTHOGONAL * hi + (DIAGONAL - ORTHOGONAL) * lo).astype(float)
@@ -135,6 +156,20 @@ class GridGraph:
         out = np.rint(_STEP * (pad[r, c] + there) / 2.0)
         out[np.isinf(pad[r + _DR, c]) | np.isinf(pad[r, c + _DC])] = INF
         return out
+
+    def _all_edge_costs(self) -> np.ndarray:
+        """:meth:`_edge_costs` of every cell, ``(size, 8)``, from shifted views of the
+        padded grid (whole-array slices, no gathers: the same arithmetic, ~5x faster)."""
+        pad, (rows, cols) = self._cost, self.shape
+        here = pad[1:-1, 1:-1]
+        out = np.empty((rows, cols, len(MOVES)))
+        for k, (dr, dc) in enumerate(MOVES):
+            there = pad[1 + dr : 1 + dr + rows, 1 + dc : 1 + dc + cols]
+            out[:, :, k] = np.rint(_STEP[k] * (here + there) / 2.0)
+            brushed = (np.isinf(pad[1 + dr : 1 + dr + rows, 1 : 1 + cols])
+                       | np.isinf(pad[1 : 1 + rows, 1 + dc : 1 + dc + cols]))
+            out[:, :, k][brushed] = INF
+        return out.reshape(self.size, len(MOVES))
 
     def set_costs(self, cells: Iterable[int], costs: Iterable[float] | float) -> EdgeChanges:
         """Change cell costs; return the old and new edge costs of every changed row.
