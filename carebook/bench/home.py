@@ -87,17 +87,12 @@ def measure(seed: int = 0, steps: int | None = None) -> dict:
 
 
 def _raw_physics(home: object, steps: int) -> float:
-    """CPU seconds of ``steps`` bare ``pybullet.stepSimulation`` calls on the home's own
-    world (same bodies, the robot's joints settled at their targets, nothing else run):
-    what a home step costs at the least."""
-    from carebook.home.bullet import pb
+    """CPU seconds of ``steps`` bare physics steps on the home's own world
+    (:func:`carebook.home.physics.bare_physics_steps`): what a home step costs at least."""
+    from carebook.home.physics import bare_physics_steps
 
-    robot = home.robot
-    robot.stop()
-    robot.set_joint_positions(robot.joint_positions())  # at rest: the motors only hold them
     t0 = time.process_time()
-    for _ in range(steps):
-        pb.stepSimulation(physicsClientId=home.client)
+    bare_physics_steps(home, steps)
     return time.process_time() - t0
 
 

@@ -135,7 +135,10 @@ def run_episode(protocol: CareProtocol, home: Home, *, notifier: Notifier | None
     notifier = notifier if notifier is not None else Outbox()
     stop = home.hub.subscribe(lambda e: log.write(
         "sensor", t=e.received, sensor=e.sensor, value=e.value, happened=round(e.time, 3)))
-    context = TaskContext(home, Navigator(home), protocol.bindings, log, notifier, role,
+    navigator = Navigator(home)
+    # every drive's replanning (5 Hz, seed 001 §4.1.2) goes to the log: nav_replan, nav_drive
+    unlisten = navigator.listen(lambda event, data: log.write(event, **data))
+    context = TaskContext(home, navigator, protocol.bindings, log, notifier, role,
                           protocol.name, remote)
     if decider is None:
         decider = PlanTreeDecider(protocol, lambda: known_facts(protocol, home), log,
@@ -176,6 +179,7 @@ def run_episode(protocol: CareProtocol, home: Home, *, notifier: Notifier | None
                 log.write("verdict", kind=verdict.kind, reason=verdict.reason)
     finally:
         stop()
+        unlisten()
     calls = [{k: e[k] for k in ("t", "contact", "number", "message", "emergency", "delivered")}
              for e in log.of("call")[calls_before:]]
     planning = getattr(decider, "planning_s", 0.0)

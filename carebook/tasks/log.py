@@ -4,7 +4,9 @@ DESIGN, "Contracts between rooms": "Episode log: JSON lines, one event per line 
 event, task call, outcome, belief, decision), enough to replay and to plot."  Every
 event has ``t`` (simulated seconds on the home's clock) and ``event`` (``sensor``,
 ``trigger``, ``plan``, ``node``, ``task``, ``outcome``, ``did``, ``replan``, ``call``,
-``verdict`` ...); the rest is the event's own plain data.  The log is kept in memory and
+``verdict``, the navigation's ``nav_replan`` and ``nav_drive``
+(:mod:`carebook.skills.navigation.replan_log`) ...); the rest is the event's own plain
+data.  The log is kept in memory and
 saved in one atomic write (:mod:`carebook.atomic`), so a crash never leaves half a log.
 """
 

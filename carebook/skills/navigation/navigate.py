@@ -53,6 +53,7 @@ from carebook.skills.navigation.parking import (
     largest_clear_spot,
     select_parking,
 )
+from carebook.skills.navigation.replan_log import Listener, Replan, ReplanRecorder
 
 if TYPE_CHECKING:
     from carebook.home import Home
@@ -78,6 +79,7 @@ class NavigationOutcome:
     detail: str = ""
     parking: ParkingResult | None = None
     door_graph_plans: int = 0  # replans answered by the door graph (a doorway was blocked)
+    replan_log: tuple[Replan, ...] = ()  # every replan of the drive (:mod:`~.replan_log`)
 
     @property
     def succeeded(self) -> bool:
@@ -108,6 +110,14 @@ class Navigator:
         self._static_points = self.costmap.obstacle_points(sensed=False)
         self._count = 0  # navigations so far (indexes the localisation error draws)
         self._bias = (0.0, 0.0)
+        self._listeners: list[Listener] = []
+        self._recorder = ReplanRecorder([])
+
+    def listen(self, callback: Listener) -> Callable[[], None]:
+        """Call ``callback(event, data)`` for the replans of every drive (``nav_replan``,
+        ``nav_drive``: :mod:`~.replan_log`); returns an unsubscribe function."""
+        self._listeners.append(callback)
+        return lambda: self._listeners.remove(callback)
 
     # -- targets -------------------------------------------------------------------------
 
@@ -212,6 +222,8 @@ class Navigator:
         self._door_plans = 0
         if path is None:
             return self._outcome("goal_unreachable", goal, detail="no path in the static map")
+        self._recorder = ReplanRecorder(self._listeners)
+        self._record(planner, path, "start", 0)
         t0, travelled, replans, stops = home.clock.now, 0.0, 1, 0
         cut_since: float | None = None
         waypoints = self.costmap.cell_centre(path.cells)
@@ -232,10 +244,11 @@ class Navigator:
             if due or (velocity == (0.0, 0.0) and stops):
                 next_replan = now + o.replan_period
                 replans += 1
-                self._sense(planner, believed, scan)
+                changed = self._sense(planner, believed, scan)
                 planner.move_to(self._start_cell())
                 path = planner.plan()
                 self._door_plans += planner.answered_by == "door_graph"
+                self._record(planner, path, "periodic" if due else "stopped", changed)
                 if path is None:
                     cut_since = now if cut_since is None else cut_since
                     if now - cut_since > o.blocked_patience:
@@ -288,12 +301,20 @@ class Navigator:
         return np.array([x - lateral * math.sin(yaw), y + lateral * math.cos(yaw),
                          _wrap(yaw + rotational)])
 
-    def _sense(self, planner: DoorAwarePlanner, believed: np.ndarray, scan: object) -> None:
-        """Fold a laser scan into the cost map and hand the changed cells to the planner."""
+    def _sense(self, planner: DoorAwarePlanner, believed: np.ndarray, scan: object) -> int:
+        """Fold a laser scan into the cost map and hand the changed cells to the planner;
+        return how many directed edges changed."""
         angles = scan.angles + believed[2]
         ends = believed[:2] + scan.ranges[:, None] * np.c_[np.cos(angles), np.sin(angles)]
         cells, costs = self.costmap.update_from_scan(believed[:2], ends, scan.hits >= 0)
-        planner.update_costs(cells, costs)
+        return planner.update_costs(cells, costs)
+
+    def _record(self, planner: DoorAwarePlanner, path: object, cause: str,
+                changed: int) -> None:
+        """Log one replan of the current drive (:mod:`~.replan_log`)."""
+        cost = None if path is None else self.graph.metres(path.cost)
+        self._recorder.record(self.home.clock.now, cause, changed, planner.expanded, cost,
+                              planner.answered_by)
 
     def _start_cell(self) -> int:
         """The robot's cell, or the nearest free one if it stands in an inflated zone."""
@@ -380,10 +401,12 @@ class Navigator:
             if off > accuracy[0] or turn > accuracy[1]:
                 reason = "localisation_error"
                 detail = f"parked {off * 100:.1f} cm and {math.degrees(turn):.1f}° off"
-        return NavigationOutcome(reason, goal, true, self.believed_pose(),
-                                 self.home.clock.now - t0, travelled, replans, stops,
-                                 np.array(trajectory), waypoints, detail,
-                                 door_graph_plans=self._door_plans)
+        duration = self.home.clock.now - t0
+        self._recorder.finish(self.home.clock.now, reason, goal, duration)
+        return NavigationOutcome(reason, goal, true, self.believed_pose(), duration,
+                                 travelled, replans, stops, np.array(trajectory), waypoints,
+                                 detail, door_graph_plans=self._door_plans,
+                                 replan_log=tuple(self._recorder.replans))
 
     def _outcome(self, reason: str, goal: np.ndarray, detail: str = "",
                  parking: ParkingResult | None = None) -> NavigationOutcome:
