@@ -9,8 +9,10 @@ navigator's listeners (the episode log, :func:`carebook.executive.episode.run_ep
   changed the map, the robot had stopped (``V_safe`` empty), the path was cut, or the
   cost to the goal rose (a detour).  A replan on an unchanged map is counted but not
   written: at 5 Hz a long drive would otherwise fill the log with identical lines;
-* ``nav_drive`` — one summary per drive, counting *every* replan: how many, their rate
-  in simulated time, by cause and by the planner that answered, the cells expanded.
+* ``nav_drive`` — one summary per drive, counting *every* replan: how many, the mean
+  period between periodic ones (``period_s``, 0.2 s: 5 Hz), their rate over the whole
+  drive (``rate_hz``, lower: the final approach and the turn in place replan nothing),
+  by cause and by the planner that answered, the cells expanded.
 
 Costs are in metres of unit-cost travel (:meth:`GridGraph.metres`), ``None`` when no path
 was found.
