@@ -139,7 +139,8 @@ class Robot:
         self._force_limits: dict[str, float] = {}  # motor force limits set by skills
         self._targets = dict.fromkeys(self.joints, 0.0)
         self._q = dict.fromkeys(self.joints, 0.0)
-        self._joint_ids: list[int] | None = None  # ids in ``_q``'s order (batched resets)
+        self._joint_ids = [self.joints[n] for n in self._q]  # ``_q``'s order (batched resets)
+        self._rest = [[0.0]] * len(self._joint_ids)  # zero velocity of each joint
         self._pose = np.array(self.start, dtype=float)
         self.command = (0.0, 0.0)  # (v [m/s], omega [rad/s])
         for tip in FINGERTIPS:  # soft pads: a stiff arm can touch a table without a spike
@@ -287,9 +288,6 @@ class Robot:
     def _apply_kinematic(self) -> None:
         """Put every joint at ``_q`` at rest, in one batched call (a per-joint
         ``resetJointState`` loop cost ~10x more and dominated a home step)."""
-        if self._joint_ids is None:
-            self._joint_ids = [self.joints[n] for n in self._q]
-            self._rest = [[0.0]] * len(self._joint_ids)
         pb.resetJointStatesMultiDof(self.body, self._joint_ids, [[q] for q in self._q.values()],
                                     self._rest, physicsClientId=self.client)
 

@@ -15,7 +15,9 @@ top-down occupancy grid inflated by the robot's footprint
    laser scan into the cost map and repairs the plan from the robot's cell; an
    empty ``V_safe`` stops the robot and forces a replan, and a path that stays cut (a
    person in the only doorway, or standing on the goal: detail ``goal occupied``) for
-   ``blocked_patience`` ends in ``blocked``;
+   ``blocked_patience`` ends in ``blocked``; every replan is kept in the outcome's
+   ``replan_log`` and told to the listeners of :meth:`Navigator.listen`
+   (:mod:`~.replan_log`: the episode log's ``nav_replan`` and ``nav_drive`` events);
 4. turns in place to the parking heading and checks, against the simulation's ground
    truth, that the robot really stands where it meant to (``localisation_error``: the
    seed's four failures from a wrong parking orientation).
