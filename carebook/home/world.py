@@ -240,7 +240,7 @@ class Home:
 
     def door_between(self, p: tuple, q: tuple) -> str | None:
         """The leaf door crossed by the route edge p→q, if any."""
-        door = self.routes.graph.edges.get((p, q), {}).get("door")
+        door = self.routes.door_edges.get((p, q))
         return door if door in self._open else None
 
     # -- obstacles the map does not know ------------------------------------------------------
@@ -402,7 +402,8 @@ class Home:
 
     def _poll(self) -> None:
         now = self.clock.now
-        movers = [tuple(self.person.position)] if self.person.moving else []
+        where = self.person.position  # (as floats: comparing numpy scalars is slow)
+        movers = [(float(where[0]), float(where[1]))] if self.person.moving else []
         if self.options.sensors.motion_detects_robot and self.robot.moving:
             movers.append(self.robot.base_pose()[:2])
         for sensor in self.sensors.values():

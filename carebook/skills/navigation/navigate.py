@@ -18,7 +18,9 @@ top-down occupancy grid inflated by the robot's footprint
    ``blocked_patience`` ends in ``blocked``; a path cut by a door leaf the laser sees
    closed in its gap ends at once in ``door_shut``, naming the door (a closed door on
    the way that leaves another way open is driven around, and listed in
-   ``NavigationOutcome.doors_shut``);
+   ``NavigationOutcome.doors_shut``); every replan is kept in the outcome's
+   ``replan_log`` and told to the listeners of :meth:`Navigator.listen`
+   (:mod:`~.replan_log`: the episode log's ``nav_replan`` and ``nav_drive`` events);
 4. turns in place to the parking heading and checks, against the simulation's ground
    truth, that the robot really stands where it meant to (``localisation_error``: the
    seed's four failures from a wrong parking orientation).
@@ -63,6 +65,7 @@ from carebook.skills.navigation.parking import (
     select_parking,
     select_person_parking,
 )
+from carebook.skills.navigation.replan_log import Listener, Replan, ReplanRecorder
 from carebook.skills.navigation.targets import surface_reach, surface_target
 
 if TYPE_CHECKING:
@@ -90,6 +93,7 @@ class NavigationOutcome:
     parking: ParkingResult | None = None
     door_graph_plans: int = 0  # replans answered by the door graph (a doorway was blocked)
     doors_shut: tuple[str, ...] = ()  # doors the laser saw shut on the way (names)
+    replan_log: tuple[Replan, ...] = ()  # every replan of the drive (:mod:`~.replan_log`)
 
     @property
     def succeeded(self) -> bool:
@@ -122,6 +126,14 @@ class Navigator:
         self._seen_shut: set[str] = set()
         self._count = 0  # navigations so far (indexes the localisation error draws)
         self._bias = (0.0, 0.0)
+        self._listeners: list[Listener] = []
+        self._recorder = ReplanRecorder([])
+
+    def listen(self, callback: Listener) -> Callable[[], None]:
+        """Call ``callback(event, data)`` for the replans of every drive (``nav_replan``,
+        ``nav_drive``: :mod:`~.replan_log`); returns an unsubscribe function."""
+        self._listeners.append(callback)
+        return lambda: self._listeners.remove(callback)
 
     # -- targets -------------------------------------------------------------------------
 
@@ -241,6 +253,8 @@ class Navigator:
         self._door_plans, self._seen_shut = 0, set()
         if path is None:
             return self._outcome("goal_unreachable", goal, detail="no path in the static map")
+        self._recorder = ReplanRecorder(self._listeners)
+        self._record(planner, path, "start", 0)
         t0, travelled, replans, stops = home.clock.now, 0.0, 1, 0
         cut_since: float | None = None
         waypoints = self.costmap.cell_centre(path.cells)
@@ -261,10 +275,11 @@ class Navigator:
             if due or (velocity == (0.0, 0.0) and stops):
                 next_replan = now + o.replan_period
                 replans += 1
-                self._sense(planner, believed, scan)
+                changed = self._sense(planner, believed, scan)
                 planner.move_to(self._start_cell())
                 path = planner.plan()
                 self._door_plans += planner.answered_by == "door_graph"
+                self._record(planner, path, "periodic" if due else "stopped", changed)
                 shut = self.shut_doors() if planner.answered_by == "door_graph" else []
                 self._seen_shut.update(shut)
                 if path is None and shut:
@@ -329,12 +344,20 @@ class Navigator:
         return np.array([x - lateral * math.sin(yaw), y + lateral * math.cos(yaw),
                          _wrap(yaw + rotational)])
 
-    def _sense(self, planner: DoorAwarePlanner, believed: np.ndarray, scan: object) -> None:
-        """Fold a laser scan into the cost map and hand the changed cells to the planner."""
+    def _sense(self, planner: DoorAwarePlanner, believed: np.ndarray, scan: object) -> int:
+        """Fold a laser scan into the cost map and hand the changed cells to the planner;
+        return how many directed edges changed."""
         angles = scan.angles + believed[2]
         ends = believed[:2] + scan.ranges[:, None] * np.c_[np.cos(angles), np.sin(angles)]
         cells, costs = self.costmap.update_from_scan(believed[:2], ends, scan.hits >= 0)
-        planner.update_costs(cells, costs)
+        return planner.update_costs(cells, costs)
+
+    def _record(self, planner: DoorAwarePlanner, path: object, cause: str,
+                changed: int) -> None:
+        """Log one replan of the current drive (:mod:`~.replan_log`)."""
+        cost = None if path is None else self.graph.metres(path.cost)
+        self._recorder.record(self.home.clock.now, cause, changed, planner.expanded, cost,
+                              planner.answered_by)
 
     def _start_cell(self) -> int:
         """The robot's cell, or the nearest free one if it stands in an inflated zone."""
@@ -421,11 +444,13 @@ class Navigator:
             if off > accuracy[0] or turn > accuracy[1]:
                 reason = "localisation_error"
                 detail = f"parked {off * 100:.1f} cm and {math.degrees(turn):.1f}° off"
-        return NavigationOutcome(reason, goal, true, self.believed_pose(),
-                                 self.home.clock.now - t0, travelled, replans, stops,
-                                 np.array(trajectory), waypoints, detail,
-                                 door_graph_plans=self._door_plans,
-                                 doors_shut=tuple(sorted(self._seen_shut)))
+        duration = self.home.clock.now - t0
+        self._recorder.finish(self.home.clock.now, reason, goal, duration)
+        return NavigationOutcome(reason, goal, true, self.believed_pose(), duration,
+                                 travelled, replans, stops, np.array(trajectory), waypoints,
+                                 detail, door_graph_plans=self._door_plans,
+                                 doors_shut=tuple(sorted(self._seen_shut)),
+                                 replan_log=tuple(self._recorder.replans))
 
     def _outcome(self, reason: str, goal: np.ndarray, detail: str = "",
                  parking: ParkingResult | None = None) -> NavigationOutcome:
