@@ -41,7 +41,7 @@ def test_plan_by_name_with_another_problem(capsys, tmp_path):
 def test_an_unknown_name_lists_the_shipped_protocols(capsys):
     code, out, err = run(capsys, "plan", "medicaton")
     assert code == 2 and out == ""
-    assert "medicaton: no such file, nor a shipped protocol (shipped: medication, " \
+    assert "medicaton: no such file, nor a shipped protocol (shipped: medication, ramcip, " \
            "wandering)" in err
     assert "Traceback" not in err
 
@@ -57,14 +57,16 @@ def test_protocols_list_shows_each_with_what_it_is_and_where(capsys):
     lines = out.splitlines()
     assert lines[0].split(None, 1) == ["medication", "Medication reminder care protocol"]
     assert lines[1].strip() == str(pddl_path("medication")) + "/"
-    assert lines[2].split(None, 1) == ["wandering", "Preventing wandering at night"]
+    assert lines[2].split(None, 1)[0] == "ramcip" and "(no questionnaire)" in lines[2]
+    assert lines[4].split(None, 1) == ["wandering", "Preventing wandering at night"]
     assert lines[-1] == "Plan one with: carebook plan medication"
 
 
 def test_protocols_list_json_names_the_files(capsys):
     code, out, _ = run(capsys, "protocols", "list", "--json")
     listed = json.loads(out)
-    assert code == 0 and [p["name"] for p in listed] == ["medication", "wandering"]
+    assert code == 0 and [p["name"] for p in listed] == ["medication", "ramcip",
+                                                              "wandering"]
     for entry in listed:
         assert entry["domain"] == str(pddl_path(entry["name"], "domain.pddl"))
         assert entry["problem"] == str(pddl_path(entry["name"], "problem.pddl"))

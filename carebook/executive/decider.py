@@ -7,7 +7,8 @@ with :func:`carebook.planner.plan` and keeps the *belief*: the initial worlds st
 possible.  ``next_task`` maps the current node's action to its task through the
 protocol file; ``observe`` follows the branch the task's outcome names (a sensing node:
 the outcome equal to the observed predicate is *true*, another outcome of the same task
-*false*), removes the worlds the observation rules out and applies the action's effects.
+*false*; a plain action succeeds with its binding's ``true_if``, else the task's first
+outcome), removes the worlds the observation rules out and applies the action's effects.
 
 It re-plans from the current belief (:func:`~.state.problem_from_belief`), at most
 ``max_replans`` times, when an outcome is none the plan expects (a time-out, a failed
@@ -111,11 +112,12 @@ class PlanTreeDecider:
             self.path.append((node.id, node.action, value))
             self.node = node.true if value else node.false
         else:
-            if outcome.symbol != spec.outcomes[0]:
+            if outcome.symbol != (binding.true_if or spec.outcomes[0]):
                 self._unexpected(node.action, outcome)
                 return
             if binding.task == "call":
-                self._calls.append(dict(outcome.detail))
+                contact = self.protocol.call_for(node.action).args[0]
+                self._calls.append({"contact": contact, **outcome.detail})
             self.belief = [apply_effects(action, w) for w in self.belief]
             self.path.append((node.id, node.action, None))
             self.node = node.next

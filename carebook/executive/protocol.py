@@ -45,7 +45,8 @@ class ProtocolError(CarebookError):
 class ActionBinding:
     """The task an action runs: arguments are literals or ``?param`` of the action;
     ``true_if`` is the task outcome that makes a sensing action's observation true
-    (default: the observed predicate's name)."""
+    (default: the observed predicate's name), or that a plain action succeeds with
+    (default: the task's first outcome)."""
 
     task: str
     args: tuple[str, ...] = ()
@@ -260,7 +261,11 @@ class _Reader:
                 raise self.error(where, f"task {name} takes {len(spec.params)} argument(s) "
                                  f"({', '.join(spec.params) or 'none'}), the binding gives "
                                  f"{len(args)}")
-            out[action.name] = ActionBinding(name, args, body.get("true_if"))
+            true_if = body.get("true_if")
+            if true_if is not None and true_if not in spec.outcomes:
+                raise self.error(f"{where}.true_if", f"task {name} has no outcome "
+                                 f"{true_if!r}; its outcomes: {', '.join(spec.outcomes)}")
+            out[action.name] = ActionBinding(name, args, true_if)
         return out
 
     def triggers(self, layout: Any) -> tuple[Trigger, ...]:

@@ -160,7 +160,12 @@ class RamcipWorld:
                 self._undo(call.name, step)
                 raise ScenarioTerminatedError(kind, call)
             index, reason = 3 - index, f"{kind.name}: {reason}"
-        return self.planner.outcome(action, index, reason)
+        outcome = self.planner.outcome(action, index, reason)
+        if call.name == "call":  # what the notifier reports of a call (carebook.tasks.notifier)
+            outcome = Outcome(outcome.symbol, reason, {"contact": call.args[0],
+                                                       "emergency": False,
+                                                       "delivered": index == 1})
+        return outcome
 
     # -- the skills as designed ------------------------------------------------------
     def _nominal(self, task: str, step: str) -> tuple[int, str]:

@@ -1,0 +1,187 @@
+"""RAMCIP's medication-intake scenario for the plan-tree decider (seed 000's contingent
+planning on seed 001's scenario, §5 and Figure 13; issue 12, item 6).
+
+``pddl/ramcip/`` holds the scenario as a contingent protocol whose actions run the very
+task calls of the POMDP's mapping (``assets/pomdp/tasks.yaml``).  :func:`ramcip_protocol`
+loads it with the place symbols bound as the POMDP episode binds them
+(``assets/pomdp/episode.yaml``); :class:`RamcipPlanDecider` is a
+:class:`~carebook.executive.decider.PlanTreeDecider` over it whose verdict answers the
+RAMCIP question — ``medication_taken`` / ``medication_not_taken`` — from what the plan
+has made known when it reaches its goal (the protocol file's ``verdict`` rules), with
+belief 1.0 or 0.0 (a plan tree knows or does not; 0.5 when no rule decides).
+
+Episodes driven by either decider are then the same calls on the same seeded world, so
+they pair up episode for episode (:mod:`carebook.trials`).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Mapping
+from dataclasses import replace
+from typing import Any
+
+import yaml
+
+from carebook.executive.decider import PlanTreeDecider
+from carebook.executive.protocol import CareProtocol, ProtocolError, load_protocol, protocol_file
+from carebook.planner import PlannerOptions
+from carebook.tasks.contract import Outcome, Situation, TaskCall, Verdict
+from carebook.tasks.log import EpisodeLog
+
+#: The plan tree's answers to "has the person taken the medication?".
+VERDICTS = ("medication_taken", "medication_not_taken")
+#: The belief a plan tree reports when no verdict rule decides.
+UNDECIDED = 0.5
+
+
+def ramcip_protocol(layout: Any = None, *, path: str | os.PathLike[str] | None = None,
+                    landmarks: Mapping[str, str] | None = None) -> CareProtocol:
+    """Load ``pddl/ramcip`` with the POMDP episode's place bindings.
+
+    Parameters
+    ----------
+    layout
+        The home's layout (default: the ``default`` layout).
+    path
+        Another protocol folder or file of the same scenario.
+    landmarks
+        Place symbol -> furniture (default: ``assets/pomdp/episode.yaml``'s).
+
+    Raises
+    ------
+    ProtocolError
+        For a protocol file that does not bind every action, or verdict rules that name
+        no predicate of the domain.
+    """
+    from carebook.home import load_layout
+
+    layout = layout if layout is not None else load_layout("default")
+    protocol = load_protocol(protocol_file(path or "ramcip"), layout)
+    if landmarks is None:
+        from carebook.executive.ramcip import load_setup
+
+        landmarks = load_setup().bindings.landmarks
+    verdict_rules(protocol)  # refuse bad rules now, not at the end of an episode
+    return replace(protocol, bindings=replace(protocol.bindings, landmarks=dict(landmarks)))
+
+
+def verdict_rules(protocol: CareProtocol) -> dict[str, tuple[str, ...]]:
+    """The protocol file's ``verdict``: each verdict kind and the facts that give it.
+
+    Raises
+    ------
+    ProtocolError
+        For a missing section, a kind outside :data:`VERDICTS`, or a fact that is no
+        predicate of the domain.
+    """
+    data = yaml.safe_load(protocol.file.read_text("utf-8")) or {}
+    rules = data.get("verdict")
+    if not isinstance(rules, dict) or not rules:
+        raise ProtocolError(f"{protocol.file}: verdict: expected a mapping of "
+                            f"{' / '.join(VERDICTS)} to the facts that decide them")
+    predicates = {p.name for p in protocol.domain.predicates}
+    out = {}
+    for kind, facts in rules.items():
+        if kind not in VERDICTS:
+            raise ProtocolError(f"{protocol.file}: verdict.{kind}: not one of "
+                                f"{', '.join(VERDICTS)}")
+        facts = [facts] if isinstance(facts, str) else list(facts or ())
+        for fact in facts:
+            if str(fact).split(" ")[0] not in predicates:
+                raise ProtocolError(f"{protocol.file}: verdict.{kind}: {fact!r} is no "
+                                    f"predicate of the domain")
+        out[str(kind)] = tuple(str(f) for f in facts)
+    return out
+
+
+class RamcipPlanDecider:
+    """The plan tree of ``pddl/ramcip`` with a medication verdict (module docstring).
+
+    Parameters
+    ----------
+    protocol
+        :func:`ramcip_protocol`'s.
+    known
+        The home's known facts now (none for the RAMCIP protocol: it writes no facts).
+    log
+        Where plans, nodes and re-plans go.
+    max_replans
+        Re-plans the plan tree may make (an unexpected outcome re-plans from the current
+        belief, which runs the failed skill again).
+    """
+
+    def __init__(self, protocol: CareProtocol,
+                 known: Callable[[], Mapping[str, bool]] | None = None,
+                 log: EpisodeLog | None = None, max_replans: int = 2,
+                 options: PlannerOptions | None = None) -> None:
+        self.protocol = protocol
+        self.rules = verdict_rules(protocol)
+        self.tree = PlanTreeDecider(protocol, known or dict, log, max_replans, options)
+        self._verdict: Verdict | None = None
+
+    def start(self, situation: Situation) -> None:
+        self._verdict = None
+        self.tree.start(situation)
+        self._settle()
+
+    def next_task(self) -> TaskCall | None:
+        return None if self.done else self.tree.next_task()
+
+    def observe(self, outcome: Outcome) -> None:
+        self.tree.observe(outcome)
+        self._settle()
+
+    @property
+    def done(self) -> bool:
+        return self._verdict is not None
+
+    @property
+    def verdict(self) -> Verdict | None:
+        return self._verdict
+
+    # figures the executive reads off a decider
+    @property
+    def replans(self) -> int:
+        return self.tree.replans
+
+    @property
+    def planning_s(self) -> float:
+        return self.tree.planning_s
+
+    @property
+    def graphs(self) -> list:
+        return self.tree.graphs
+
+    @property
+    def node(self) -> str | None:
+        return self.tree.node
+
+    def known_now(self) -> dict[str, bool]:
+        """Each verdict fact: ``True`` if it holds in every world still possible."""
+        tree = self.tree
+        facts = {f for fs in self.rules.values() for f in fs}
+        out = {}
+        for fact in facts:
+            bit = tree.task.atom_index.get(fact) if hasattr(tree, "task") else None
+            out[fact] = bit is not None and bool(tree.belief) and all(
+                w >> bit & 1 for w in tree.belief)
+        return out
+
+    def _settle(self) -> None:
+        inner = self.tree.verdict
+        if inner is None:
+            return
+        if inner.kind == "aborted":
+            self._verdict = inner
+            return
+        known = self.known_now()
+        for kind, facts in self.rules.items():
+            hit = next((f for f in facts if known[f]), None)
+            if hit is not None:
+                belief = 1.0 if kind == VERDICTS[0] else 0.0
+                self._verdict = Verdict(kind, f"{inner.reason}; the plan made known "
+                                        f"({hit})", belief)
+                return
+        self._verdict = Verdict(VERDICTS[1], f"{inner.reason}; the plan ended without "
+                                "learning whether the medication was taken", UNDECIDED)
