@@ -56,3 +56,33 @@ def test_bench_trials_reports_each_engine_and_that_it_matches_serial(capsys):
     engines = json.loads(capsys.readouterr().out)["engines"]
     assert set(engines) == {"serial", "2 processes", "dask LocalCluster (2 workers)"}
     assert all(e["same_as_serial"] and e["episodes_per_s"] > 0 for e in engines.values())
+
+
+def test_a_customised_version_is_compared_with_the_baseline_on_the_same_seeds(tmp_path,
+                                                                             capsys):
+    """``--version N --compare``: the stored version and version 0 over the same seeded
+    evenings on the home; the customised step shows where the reminder fails."""
+    from datetime import UTC, datetime
+
+    from carebook.knowledge.customise import customise
+    from carebook.knowledge.store import ProtocolStore
+
+    store = ProtocolStore(tmp_path / "store", clock=lambda: datetime(2026, 1, 1, tzinfo=UTC))
+    store.save(customise("medication", {"not_taken": "show my video", "video_recorded": "yes"}))
+    assert main(["trial", "medication", "--version", "1", "--store", str(tmp_path / "store"),
+                 "--compare", "--episodes", "2", "--seed", "0", "--profile", "late",
+                 "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    [versions] = data["comparisons"]
+    assert versions["name"] == "versions"
+    assert (versions["a"], versions["b"]) == ("plan, recovery off",
+                                              "plan, version 1, recovery off")
+    metrics = {r["metric"]: r for r in versions["rows"]}
+    assert set(metrics) == {"correct", "steps", "simulated_s", "calls_made"}
+    customised = data["trial"]["records"]
+    assert [r["seed"] for r in customised] == list(range(2))
+    # the customised protocol plays the caregiver's video where the reminder failed
+    failed = [r for r in customised if any("check_sensor" in p and "is_off" in p
+                                           for p in r["path"])]
+    assert all(any(p.startswith("show_video(") for p in r["path"]) for r in failed)
+    assert metrics["steps"]["b"] >= metrics["steps"]["a"]

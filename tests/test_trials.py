@@ -49,7 +49,7 @@ def test_serial_workers_and_dask_give_the_same_records(paper):
 
 
 def test_without_faults_every_episode_ends_in_monitoring_with_the_true_verdict():
-    for decider in ("pomdp", "plan"):
+    for decider in ("pomdp", "plan", "script"):
         trial = run_trial("ramcip", 30, 1, FaultModel.none(), decider=decider)
         assert all(r.terminal == "completed" for r in trial.records)
         assert all(r.correct for r in trial.records)
@@ -105,7 +105,7 @@ def test_a_crashed_episode_is_recorded_with_its_traceback_and_the_batch_goes_on(
     ("sensors: {melted: {rate: 0.1}}", "sensors.melted"),
     ("faults: [1, 2]", "faults"),
     ("faults: {a: {skill: s, task: t, category: other, effect: flip, rate: 0.1,\n"
-     "              recovery: {success: 0.5}}}", "faults.a.recovery.strategy"),
+     "              recovery: {seconds: 5}}}", "faults.a.recovery.strategy"),
 ])
 def test_a_wrong_fault_file_is_refused_naming_the_file_and_the_field(tmp_path, body, field):
     path = _fault_file(tmp_path, body)
@@ -155,7 +155,9 @@ def test_recovery_lifts_correctness_to_the_goal_on_the_same_episodes(paper):
 def test_deciders_meet_the_same_faults_on_the_same_seeds(paper):
     summary = compare(run_trial("ramcip", 40, 8, paper), paper)
     names = [c.name for c in summary.comparisons]
-    assert names == ["deciders", "recovery"]
+    assert names == ["deciders", "script", "recovery"]
+    assert (summary.comparisons[1].a, summary.comparisons[1].b) == ("script, recovery off",
+                                                                    "pomdp, recovery off")
     deciders = summary.comparisons[0]
     assert (deciders.a, deciders.b) == ("plan, recovery off", "pomdp, recovery off")
     plan = summary.arms["plan, recovery off"].records

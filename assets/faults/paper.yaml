@@ -21,8 +21,12 @@
 # formula's rate (3/84) is exact; refining pushed it to 0.046 and 1,000 runs then showed
 # 59 communication errors for the 36 of 3/84.
 #
-# `recovery` is carebook's strategy beyond the seed (issue 13, item 4): what it does,
-# P(it works) and the simulated seconds it costs; "ours" where the seed gives no figure.
+# `recovery` is carebook's strategy beyond the seed (issue 13, item 4), one of
+# carebook.trials.recovery's, and the simulated seconds its diagnosis costs (ours: the
+# seed gives no figure).  With recovery on, the skill's diagnostics catch the fault and
+# the strategy re-runs the skill in the world, where the faults strike again at their
+# rates: how often it works is measured, not written here.  `reports: internal_error`:
+# a caught time-out leaves the arm's controller faulted until SysRes re-initialises it.
 name: paper
 about: "RAMCIP's failures of seed 001 §6, Table 3, calibrated to Table 2's 68 of 84"
 targets: {localisation: 4, action_recognition: 3, planning: 4, communication: 3, other: 2}
@@ -36,7 +40,7 @@ faults:
     rate: 0.0357
     target: 3
     source: "seed §6: 3 of 84 runs the robot interpreted the answer erroneously (noise)"
-    recovery: {strategy: confirmation_question, success: 0.95, seconds: 15}
+    recovery: {strategy: confirmation_question, seconds: 15}
   wrong_parking_orientation:
     skill: navigation
     task: fetch_pill_box
@@ -46,7 +50,7 @@ faults:
     rate: 0.1178
     target: 4
     source: "seed §6: 4 of 84 runs parked with the wrong orientation; the pill box was not detected"
-    recovery: {strategy: relocalise_and_repark, success: 0.95, seconds: 40}
+    recovery: {strategy: relocalise_and_repark, seconds: 40}
   grasp_pose_error:
     skill: grasping
     task: fetch_pill_box
@@ -56,7 +60,7 @@ faults:
     rate: 0.0396
     target: 1
     source: "seed §6: an erroneous pill-box pose gave a grasp in collision; the grasp was aborted"
-    recovery: {strategy: detect_again_and_regrasp, success: 0.9, seconds: 30}
+    recovery: {strategy: detect_again_and_regrasp, seconds: 30}
   arm_planning_timeout:
     skill: manipulation
     task: fetch_pill_box
@@ -66,7 +70,8 @@ faults:
     rate: 0.0702
     target: 2
     source: "seed §6: 2 of 84 arm trajectories timed out in a tight workspace (inverse kinematics)"
-    recovery: {strategy: replan_from_another_parking_pose, success: 0.9, seconds: 45}
+    reports: internal_error
+    recovery: {strategy: replan_from_another_parking_pose, seconds: 45}
   pill_box_slip:
     skill: grasping
     task: bring_pill_box
@@ -76,7 +81,7 @@ faults:
     rate: 0.0267
     target: 1
     source: "seed §6: a weak grasp, the pill box slipped; no recovery from the floor was foreseen"
-    recovery: {strategy: pick_up_again_from_the_floor, success: 0.9, seconds: 60}
+    recovery: {strategy: pick_up_again_from_the_floor, seconds: 60}
   unexpected_behaviour:
     skill: communication
     task: request_medication
@@ -86,7 +91,7 @@ faults:
     rate: 0.0943
     target: 2
     source: "seed §6: 2 of 84 runs the person started another task and did not return"
-    recovery: {strategy: replan_when_the_person_returns, success: 0.9, seconds: 180}
+    recovery: {strategy: replan_when_the_person_returns, seconds: 180}
   activity_misrecognised:
     skill: perception
     task: monitor_intake
@@ -95,7 +100,7 @@ faults:
     rate: 0.146
     target: 3
     source: "seed §6: 3 of 84 runs the intake activity was not recognised correctly (occlusion)"
-    recovery: {strategy: observe_again, success: 0.9, seconds: 60}
+    recovery: {strategy: observe_again, seconds: 60}
 sensors:   # for the care-protocol trials on the home (seed 001 reports no hub faults: ours)
   dropout: {rate: 0.02, probability: 0.5}
   stuck: {rate: 0.01}

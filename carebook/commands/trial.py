@@ -1,9 +1,11 @@
 """``carebook trial SCENARIO`` — a seeded batch of episodes scored like seed 001 §6.
 
 ``ramcip`` runs RAMCIP's medication-intake scenario: the POMDP decider (``--decider
-pomdp``, default) or Table 1's fixed script as the plan (``--decider plan``), both on
-:mod:`carebook.trials.ramcip_world` — a simulated world that carries out the task calls
-— until the POMDP drives the task layer on the pybullet home.  ``medication``,
+pomdp``, default), the plan tree of the contingent protocol ``pddl/ramcip`` (``--decider
+plan``) or Table 1's fixed script (``--decider script``), all on the same task calls in
+:mod:`carebook.trials.ramcip_world` — a simulated world that carries them out.
+``--recovery`` lets the skills' diagnostics catch a fault and re-runs the skill
+(:mod:`carebook.trials.recovery`).  ``medication``,
 ``wandering`` or a protocol folder run the care protocol's plan-tree decider on the
 home, with the fault file's hub faults.  Prints Table 2 (success rate, Wilson interval),
 Table 3 (error categories beside the seed's) and, with ``--compare``, the paired arms.
@@ -34,14 +36,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=arguments.seed, default=0, help="seed of the batch")
     parser.add_argument("--faults", default="none",
                         help="none, paper (seed 001 Table 3) or a fault file (YAML)")
-    parser.add_argument("--decider", choices=("plan", "pomdp"), default=None,
-                        help="ramcip: pomdp (default) or plan (Table 1's script); the care "
-                        "protocols run plan")
+    parser.add_argument("--decider", choices=("plan", "pomdp", "script"), default=None,
+                        help="ramcip: pomdp (default), plan (the plan tree of pddl/ramcip) "
+                        "or script (Table 1's fixed script); the care protocols run plan")
     parser.add_argument("--recovery", action="store_true",
-                        help="carebook's recovery strategies on (default: off, as the seed)")
+                        help="carebook's recovery on: diagnosed faults re-run the skill "
+                        "(default: off, as the seed)")
     parser.add_argument("--compare", action="store_true",
-                        help="also run the paired arms: the other decider and recovery "
-                        "flipped (ramcip), the baseline (a protocol at --version)")
+                        help="also run the paired arms on the same seeds: plan tree and "
+                        "script vs POMDP and recovery flipped (ramcip), the baseline "
+                        "(a protocol at --version)")
     parser.add_argument("--version", type=arguments.count(0), default=None,
                         help="a stored customised version of the protocol")
     parser.add_argument("--store", type=Path, default=None, help="the protocol store folder")
@@ -70,7 +74,8 @@ def run(args: argparse.Namespace) -> int:
     if scenario != RAMCIP:
         if decider != "plan":
             raise TrialError("the care protocols run the plan-tree decider; the POMDP decider "
-                             "runs the ramcip scenario (carebook trial ramcip)")
+                             "and the fixed script run the ramcip scenario (carebook trial "
+                             "ramcip)")
         _check_protocol(scenario, args.version, args.store)
     elif args.version is not None:
         raise TrialError("--version applies to a care protocol, not to ramcip")

@@ -10,6 +10,12 @@ RAMCIP question — ``medication_taken`` / ``medication_not_taken`` — from wha
 has made known when it reaches its goal (the protocol file's ``verdict`` rules), with
 belief 1.0 or 0.0 (a plan tree knows or does not; 0.5 when no rule decides).
 
+The plan tree has no model of the robot's own faults, so its dispatcher handles a task
+that reports ``internal_error`` (§5.2's diagnostics) as RAMCIP's ``SysRes`` does: it
+runs ``reset_task`` and, once the robot is re-initialised, dispatches the same node
+again; a reset that fails, or more than ``max_resets``, hands the error to the plan tree
+(which re-plans, then aborts).
+
 Episodes driven by either decider are then the same calls on the same seeded world, so
 they pair up episode for episode (:mod:`carebook.trials`).
 """
@@ -33,6 +39,10 @@ from carebook.tasks.log import EpisodeLog
 VERDICTS = ("medication_taken", "medication_not_taken")
 #: The belief a plan tree reports when no verdict rule decides.
 UNDECIDED = 0.5
+#: What a task reports when its diagnostics found a fault, and the re-initialisation.
+INTERNAL_ERROR = "internal_error"
+SYSRES = TaskCall("reset_task", ())
+REINITIALISED = "task_reinitialised"
 
 
 def ramcip_protocol(layout: Any = None, *, path: str | os.PathLike[str] | None = None,
@@ -114,21 +124,41 @@ class RamcipPlanDecider:
     def __init__(self, protocol: CareProtocol,
                  known: Callable[[], Mapping[str, bool]] | None = None,
                  log: EpisodeLog | None = None, max_replans: int = 2,
-                 options: PlannerOptions | None = None) -> None:
-        self.protocol = protocol
+                 options: PlannerOptions | None = None, max_resets: int = 2) -> None:
+        self.protocol, self.max_resets = protocol, max_resets
         self.rules = verdict_rules(protocol)
-        self.tree = PlanTreeDecider(protocol, known or dict, log, max_replans, options)
+        self.log = log if log is not None else EpisodeLog()
+        self.tree = PlanTreeDecider(protocol, known or dict, self.log, max_replans, options)
         self._verdict: Verdict | None = None
+        self.resets = 0
+        self._error: Outcome | None = None  # the internal error a reset is clearing
+        self._resetting = False
 
     def start(self, situation: Situation) -> None:
-        self._verdict = None
+        self._verdict, self.resets, self._error, self._resetting = None, 0, None, False
         self.tree.start(situation)
         self._settle()
 
     def next_task(self) -> TaskCall | None:
-        return None if self.done else self.tree.next_task()
+        if self.done:
+            return None
+        if self._error is not None:
+            self._resetting = True
+            return SYSRES
+        return self.tree.next_task()
 
     def observe(self, outcome: Outcome) -> None:
+        if self._resetting:
+            error, self._error, self._resetting = self._error, None, False
+            self.log.write("sysres", outcome=outcome.symbol, reason=outcome.reason)
+            if outcome.symbol != REINITIALISED:
+                self.tree.observe(error)  # not re-initialised: the plan tree must cope
+                self._settle()
+            return  # re-initialised: the same node is dispatched again
+        if outcome.symbol == INTERNAL_ERROR and self.resets < self.max_resets:
+            self.resets += 1
+            self._error = outcome
+            return
         self.tree.observe(outcome)
         self._settle()
 

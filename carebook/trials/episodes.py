@@ -5,8 +5,9 @@ An :class:`EpisodeSpec` is plain data (it travels to a process pool or a Dask wo
 episode is recorded with its traceback and the batch goes on.
 
 Terminal states: ``completed`` (the decider sent the robot back to monitoring with a
-verdict), ``terminated`` (a fault the pipeline could not recover ended the scenario,
-seed 001 §6), ``step_limit``, ``time_limit``, ``crashed``.
+verdict), ``aborted`` (the plan tree could not go on), ``terminated`` (a fault the
+pipeline could not recover ended the scenario, seed 001 §6), ``step_limit``,
+``time_limit``, ``crashed``.
 
 Scoring (seed 001 §6): "a repetition was marked as correct only when the robot had
 returned to the monitoring state, disengaged from the scenario and was aware about
@@ -35,6 +36,8 @@ from carebook.trials.faults import FaultModel
 RAMCIP = "ramcip"
 #: A verdict's belief must be at least this far to either side to count as knowing.
 KNOWS = 0.8
+#: The RAMCIP scenario's deciders: the POMDP, the plan tree, Table 1's fixed script.
+RAMCIP_DECIDERS = ("pomdp", "plan", "script")
 #: Bounds of one RAMCIP episode: task calls and simulated seconds.
 MAX_STEPS = 60
 MAX_SIMULATED_S = 3600.0
@@ -47,7 +50,7 @@ class EpisodeSpec:
     scenario: str  # "ramcip", "medication", "wandering" or a protocol folder
     seed: int
     faults: FaultModel
-    decider: str = "pomdp"  # "pomdp" | "plan"
+    decider: str = "pomdp"  # "pomdp" | "plan" | "script" (RAMCIP_DECIDERS)
     recovery: bool = False
     version: int | None = None
     store: str | None = None
@@ -106,30 +109,49 @@ def _pomdp(profile: str):
     return model, tables, solve_pbvi(tables, PbviOptions())
 
 
+@functools.lru_cache(maxsize=1)
+def _ramcip_protocol():
+    """``pddl/ramcip``, loaded and checked once per process."""
+    from carebook.executive.ramcip_plan import ramcip_protocol
+
+    return ramcip_protocol()
+
+
 def ramcip_decider(name: str, profile: str = "middle"):
-    """``pomdp``: RAMCIP's POMDP decider (PBVI); ``plan``: Table 1's fixed script."""
+    """A decider of the RAMCIP scenario by name (:data:`RAMCIP_DECIDERS`).
+
+    ``pomdp``: RAMCIP's POMDP decider (PBVI); ``plan``: the plan tree of the contingent
+    protocol ``pddl/ramcip`` (seed 000's planner on the same task calls); ``script``:
+    Table 1's fixed script, observations taken at face value.
+    """
+    if name == "plan":
+        from carebook.executive.ramcip_plan import RamcipPlanDecider
+
+        return RamcipPlanDecider(_ramcip_protocol())
     from carebook.pomdp.decider import POMDPDecider
     from carebook.pomdp.simulation import ScriptDecider
 
     model, tables, alphas = _pomdp(profile)
     if name == "pomdp":
         return POMDPDecider(model, alphas=alphas, tables=tables, max_steps=MAX_STEPS)
-    if name == "plan":
+    if name == "script":
         return ScriptDecider(model, max_steps=MAX_STEPS)
-    raise ValueError(f"decider must be 'pomdp' or 'plan', not {name!r}")
+    raise ValueError(f"decider must be one of {', '.join(RAMCIP_DECIDERS)}, not {name!r}")
 
 
 def _ramcip(spec: EpisodeSpec) -> EpisodeRecord:
     from carebook.tasks.contract import Situation
     from carebook.trials.ramcip_world import RamcipWorld, ScenarioTerminatedError
+    from carebook.trials.recovery import RecoveringExecutor
 
     model, _, _ = _pomdp(spec.profile)
     person = model.params.person  # the behaviour profile's two probabilities
     world = RamcipWorld(spec.faults, spec.recovery, spec.seed, person["taken_before"],
                         person["follows_request"])
+    executor = RecoveringExecutor(world, spec.recovery)
     decider = ramcip_decider(spec.decider, spec.profile)
     decider.start(Situation("medication", world.time, "medication time 20:00"))
-    path: list[str] = []
+    path = executor.path
     terminal, last = None, None
     while terminal is None and not decider.done:
         if len(path) >= MAX_STEPS:
@@ -140,18 +162,21 @@ def _ramcip(spec: EpisodeSpec) -> EpisodeRecord:
             break
         else:
             try:
-                outcome = world.run(call)
+                outcome = executor.run(call)
             except ScenarioTerminatedError:
                 path.append(f"{call} -> terminated")
                 terminal = "terminated"
                 break
             decider.observe(outcome)
-            path.append(f"{call} -> {outcome.symbol}")
             last = call
+    verdict = decider.verdict
     if terminal is None:
-        terminal = "completed" if decider.done and last is not None and \
-            last.name == "monitor" else "step_limit"
-    verdict = decider.verdict if terminal == "completed" else None
+        if verdict is not None and verdict.kind == "aborted":
+            terminal = "aborted"
+        else:
+            terminal = "completed" if decider.done and last is not None and \
+                last.name == "monitor" else "step_limit"
+    verdict = verdict if terminal == "completed" else None
     kind = verdict.kind if verdict else None
     belief = verdict.belief if verdict else None
     knows = belief is None or belief >= KNOWS or belief <= 1 - KNOWS
@@ -165,7 +190,7 @@ def _ramcip(spec: EpisodeSpec) -> EpisodeRecord:
                          terminal, correct, category, kind, belief, world.truth.taken,
                          len(path), world.time - world.start,
                          sum(p.startswith("call(") for p in path),
-                         [e.to_json() for e in world.events], path)
+                         [e.to_json() for e in world.events], list(path))
 
 
 def _protocol(spec: EpisodeSpec) -> EpisodeRecord:

@@ -14,9 +14,14 @@ per call, and says what it does:
 * ``flip`` -- the task reports the other observation (a misheard "yes", a missed intake);
 * ``crash`` -- the skill's software raises (tests that a batch survives a crashed episode).
 
-``recovery`` is carebook's strategy for the kind (re-localise and re-park, grasp again,
-a confirmation question, re-observation, re-planning) and the probability it succeeds;
-trials run with recovery on or off.  ``sensors`` are the smart home's hub faults for the
+``recovery`` names carebook's strategy for the kind (re-localise and re-park, grasp
+again, a confirmation question, re-observation, waiting for the person; the strategies
+of :mod:`carebook.trials.recovery`) and the simulated seconds its diagnosis costs; with
+recovery on, a fault is caught by the skill's diagnostics and the strategy re-runs the
+skill in the world — whether it works is what the re-runs meet, not a number in the
+file.  ``reports`` is what the failed call returns to the decider: its ``failure``
+observation (default) or ``internal_error`` (the diagnostics of §5.2, which ``SysRes``
+clears).  Trials run with recovery on or off.  ``sensors`` are the smart home's hub faults for the
 care-protocol trials (``carebook.home.sensors``: ``dropout``, ``stuck``, ``delay``), each
 with a per-episode, per-sensor rate.
 """
@@ -45,13 +50,16 @@ class FaultFileError(CarebookError, ValueError):
     """A fault file that does not fit the schema: names the file and the field."""
 
 
+REPORTS = ("failure", "internal_error")
+
+
 @dataclass(frozen=True)
 class Recovery:
-    """carebook's recovery for a fault kind: what it does, its success, its cost."""
+    """carebook's recovery for a fault kind: the strategy that re-runs the skill and
+    the simulated time its diagnosis takes (re-localising, waiting for the person)."""
 
     strategy: str
-    success: float  # P(the recovery works)
-    seconds: float  # simulated time it takes [s]
+    seconds: float  # [s]
 
 
 @dataclass(frozen=True)
@@ -68,6 +76,7 @@ class FaultKind:
     recovery: Recovery | None = None
     source: str = ""
     target: int | None = None  # runs of the seed's 84 this kind is calibrated to
+    reports: str = "failure"  # what a caught fault returns: failure | internal_error
 
     def strikes(self, task: str, args: tuple[str, ...]) -> bool:
         """Whether a call of ``task`` with ``args`` is one this kind can strike."""
@@ -154,7 +163,7 @@ def _model(data: Any, path: Path) -> FaultModel:
 def _kind(name: str, spec: Any, where: str) -> FaultKind:
     at = f"faults.{name}"
     _mapping(spec, where, at, {"skill", "task", "step", "category", "effect", "rate",
-                               "recovery", "source", "target"})
+                               "recovery", "source", "target", "reports"})
     for key in ("skill", "task", "category", "effect", "rate"):
         if key not in spec:
             raise FaultFileError(f"{where}: {at}.{key}: missing")
@@ -167,17 +176,26 @@ def _kind(name: str, spec: Any, where: str) -> FaultKind:
     recovery = None
     if spec.get("recovery") is not None:
         r = spec["recovery"]
-        _mapping(r, where, f"{at}.recovery", {"strategy", "success", "seconds"})
+        _mapping(r, where, f"{at}.recovery", {"strategy", "seconds"})
         if "strategy" not in r:
             raise FaultFileError(f"{where}: {at}.recovery.strategy: missing")
+        from carebook.trials.recovery import STRATEGIES
+
+        if r["strategy"] not in STRATEGIES:
+            raise FaultFileError(f"{where}: {at}.recovery.strategy: {r['strategy']!r} is "
+                                 f"not one of {', '.join(STRATEGIES)}")
         recovery = Recovery(str(r["strategy"]),
-                            _probability(r.get("success", 1.0), where, f"{at}.recovery.success"),
                             _seconds(r.get("seconds", 30.0), where, f"{at}.recovery.seconds"))
+    reports = spec.get("reports", "failure")
+    if reports not in REPORTS:
+        raise FaultFileError(f"{where}: {at}.reports: {reports!r} is not one of "
+                             f"{', '.join(REPORTS)}")
     step = spec.get("step")
     return FaultKind(name, str(spec["skill"]), str(spec["task"]),
                      None if step is None else str(step), spec["category"], spec["effect"],
                      _probability(spec["rate"], where, f"{at}.rate"), recovery,
-                     str(spec.get("source", "")), _count(spec.get("target"), where, at))
+                     str(spec.get("source", "")), _count(spec.get("target"), where, at),
+                     str(reports))
 
 
 def _sensor(kind: str, spec: Any, where: str) -> SensorFault:

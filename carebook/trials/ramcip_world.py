@@ -14,6 +14,16 @@ the pybullet home (the care protocols' trials already do, :mod:`carebook.trials.
 The person is drawn from ``random.Random(seed)``; a fault kind's ``n``-th chance to
 strike has its own stream seeded by ``(seed, kind, n)``, so an episode is the same on
 any machine, process or Dask worker, and two deciders meet the same faults.
+
+Without recovery (the seed's pipeline) a ``terminate`` fault ends the scenario.  With
+``recovery`` the skill's diagnostics catch it instead: the call reports its failure (or
+``internal_error``, the file's ``reports``) with the fault named in the outcome's
+detail, and the world is left as the fault left it — parked at the wrong orientation,
+the pill box on the floor, the arm's controller faulted until ``reset_task`` (SysRes),
+the person away on another task for a while; a ``flip`` is reported with the skill's
+low confidence (``uncertain``).  :mod:`carebook.trials.recovery` then diagnoses and
+re-runs the skill in this world (each re-run meets the faults again); what it cannot
+mend goes to the decider as the failure observation.
 """
 
 from __future__ import annotations
@@ -115,6 +125,9 @@ class RamcipWorld:
         self.time = self.start
         self.robot_at, self.person_found, self.box, self.asked = "dock", False, "shelf", False
         self.box_detected = False
+        self.arm_fault = False  # the arm's controller reported an internal error
+        self.person_back_at = self.start  # the person is away on another task until then
+        self.intake_happened = False  # the person took the dose while the robot watched
         self.planner = self.planner or TaskPlanner.load()
         self._opportunities: dict[str, int] = {}
 
@@ -130,42 +143,73 @@ class RamcipWorld:
         Raises
         ------
         ScenarioTerminatedError
-            A ``terminate`` fault struck and was not recovered.
+            A ``terminate`` fault struck and recovery is off.
         SkillCrashError
             A ``crash`` fault struck.
         """
         action = self.planner.action_for(call)
         step = call.args[0] if call.args else ""
         self.time += DURATIONS.get((call.name, step), 10.0)
+        if self.arm_fault and _uses_arm(call.name, step):
+            return Outcome(INTERNAL_ERROR, "the arm's controller is faulted since its last "
+                           "internal error: re-initialise it (SysRes)", {"diagnosis": "arm"})
         index, reason = self._nominal(call.name, step)
+        detail: dict = {}
         for kind in self.faults.for_call(call.name, call.args):
             draw = self._draw(kind.name)
             if draw.random() >= kind.rate:
                 continue
-            recovered = None
             if kind.effect == "crash":
                 self.events.append(FaultEvent(kind.name, kind.category, str(call), self.time,
                                               None))
                 raise SkillCrashError(f"{kind.skill} raised during {call} ({kind.name})")
-            if self.recovery and kind.recovery is not None:
-                self.time += kind.recovery.seconds
-                recovered = draw.random() < kind.recovery.success
             self.events.append(FaultEvent(kind.name, kind.category, str(call), self.time,
-                                          recovered, kind.recovery.strategy
-                                          if recovered is not None and kind.recovery else ""))
-            if recovered:
-                reason += f"; {kind.name} caught by {kind.recovery.strategy}"
-                continue
+                                          False if self.recovery else None))
             if kind.effect == "terminate":
                 self._undo(call.name, step)
-                raise ScenarioTerminatedError(kind, call)
+                if not self.recovery:
+                    raise ScenarioTerminatedError(kind, call)
+                self._strand(kind, call.name, step)
+                symbol = INTERNAL_ERROR if kind.reports == INTERNAL_ERROR else None
+                reason = f"{kind.name}: the skill's diagnostics report it"
+                detail = {"fault": kind.name, "event": len(self.events) - 1}
+                if symbol is not None:
+                    return Outcome(symbol, reason, detail)
+                index = 2
+                break
             index, reason = 3 - index, f"{kind.name}: {reason}"
+            if self.recovery:  # the skill's confidence in its answer is low
+                detail = {"fault": kind.name, "event": len(self.events) - 1,
+                          "uncertain": True}
         outcome = self.planner.outcome(action, index, reason)
         if call.name == "call":  # what the notifier reports of a call (carebook.tasks.notifier)
-            outcome = Outcome(outcome.symbol, reason, {"contact": call.args[0],
-                                                       "emergency": False,
-                                                       "delivered": index == 1})
-        return outcome
+            detail = {**detail, "contact": call.args[0], "emergency": False,
+                      "delivered": index == 1}
+        return Outcome(outcome.symbol, reason, detail) if detail else outcome
+
+    def wait(self, seconds: float) -> None:
+        """Let simulated time pass (a recovery's re-localisation, waiting for the person)."""
+        self.time += seconds
+
+    def recheck_intake(self) -> Outcome:
+        """Perc3 again after an uncertain recognition: look at the table and the pill box's
+        compartment (empty once the dose was taken while the robot watched)."""
+        self.time += DURATIONS[("monitor_intake", "")] / 2
+        if self.intake_happened:
+            return Outcome("intake_detected", "the compartment of this dose is empty")
+        return Outcome("intake_not_detected", "the dose is still in its compartment")
+
+    def _strand(self, kind: FaultKind, task: str, step: str) -> None:
+        """Leave the world as a diagnosed ``terminate`` fault leaves it."""
+        if kind.reports == INTERNAL_ERROR:
+            self.arm_fault = True
+        if task == "fetch_pill_box" and step == "grasp":
+            self.box = "shelf"  # the grasp never closed: the box is where it stood
+        if task == "fetch_pill_box" and step == "navigate":
+            self.robot_at = "shelf_misparked"
+        if task == "request_medication":
+            self.person_back_at = self.time + (kind.recovery.seconds if kind.recovery
+                                               else 180.0)
 
     # -- the skills as designed ------------------------------------------------------
     def _nominal(self, task: str, step: str) -> tuple[int, str]:
@@ -197,12 +241,14 @@ class RamcipWorld:
             self.box = "table"
             return 1, "the pill box is on the table"
         if task == "request_medication":
+            if self.time < self.person_back_at:
+                return 2, "the person is busy with something else"
             accepts = self.box == "table" and not t.taken and t.follows_request
             self.asked = self.asked or accepts
             return (1, "the person accepts") if accepts else (2, "the person dismisses the robot")
         if task == "monitor_intake":
             if self.asked and not t.taken:
-                t.taken = True
+                t.taken = self.intake_happened = True
                 return 1, "the intake was seen"
             return 2, "no intake seen"
         if task == "call":
@@ -221,19 +267,21 @@ class RamcipWorld:
             self.robot_at = "dock"
             return 1, "back at the parking position, monitoring"
         if task == "reset_task":
+            self.arm_fault = False
             return 1, "the task was re-initialised"
         return 2, f"{INTERNAL_ERROR}: no skill for {task}"
 
     def _fetch(self, step: str) -> tuple[int, str]:
+        """Fetch from wherever the box is: its shelf, or the floor after a slip."""
         if step == "navigate":
-            self.robot_at = "shelf"
-            return 1, "parked at the shelf"
-        if self.robot_at != "shelf":
-            return 2, "not at the shelf"
+            self.robot_at = "shelf" if self.box != "floor" else "floor"
+            return 1, f"parked at the pill box ({self.robot_at})"
+        if self.robot_at != self.box and self.robot_at != "shelf":
+            return 2, "not at the pill box"
         if step == "detect":
-            self.box_detected = self.box == "shelf"
+            self.box_detected = self.box in ("shelf", "floor") and self.robot_at == self.box
             return (1, "pill box detected") if self.box_detected else (2, "no pill box")
-        if not self.box_detected or self.box != "shelf":
+        if not self.box_detected or self.box not in ("shelf", "floor"):
             return 2, "no pill box to grasp"
         self.box = "held"
         return 1, "grasped the pill box"
@@ -242,3 +290,9 @@ class RamcipWorld:
         """A terminated skill leaves the world as the fault left it (the box not held)."""
         if task in ("fetch_pill_box", "bring_pill_box") and self.box == "held":
             self.box = "floor"
+
+
+def _uses_arm(task: str, step: str) -> bool:
+    """Whether a call moves the arm (refused while its controller is faulted)."""
+    return (task, step) in (("fetch_pill_box", "grasp"), ("bring_pill_box", "release"),
+                            ("return_pill_box", "grasp"), ("return_pill_box", "release"))

@@ -80,8 +80,9 @@ def compare(main: Trial, faults: FaultModel, *, store: str | None = None,
             workers: int = 1, dask=None, progress: bool = False) -> TrialSummary:
     """Summarise ``main`` and run its paired arms on the same seeds.
 
-    For ``ramcip``: the other decider (plan tree = Table 1's script vs POMDP) and recovery
-    flipped; for a care protocol run at a version: the baseline (version 0).
+    For ``ramcip``: the plan tree (``pddl/ramcip``) against the POMDP, Table 1's fixed
+    script against the POMDP, and recovery flipped; for a care protocol run at a
+    version: the baseline (version 0).
     """
     summary = summarise(main)
     options = dict(main.options)
@@ -90,6 +91,8 @@ def compare(main: Trial, faults: FaultModel, *, store: str | None = None,
     if main.scenario == RAMCIP:
         other = "plan" if options["decider"] == "pomdp" else "pomdp"
         arms.append(("deciders", {**options, "decider": other}))
+        if "script" not in (options["decider"], other):
+            arms.append(("script", {**options, "decider": "script"}))
         arms.append(("recovery", {**options, "recovery": not options["recovery"]}))
     elif options.get("version"):
         arms.append(("versions", {**options, "version": None}))
@@ -102,7 +105,11 @@ def compare(main: Trial, faults: FaultModel, *, store: str | None = None,
         if name == "recovery" and options["recovery"]:
             first, second = trial, main  # always recovery off -> on
         if name == "deciders" and options["decider"] == "pomdp":
-            first, second = trial, main  # always plan -> pomdp
+            first, second = trial, main  # always plan (or script) -> pomdp
+        if name == "script":
+            pomdp = main if options["decider"] == "pomdp" else summary.arms.get(
+                arm_label({**options, "decider": "pomdp"}), main)
+            first, second = trial, pomdp  # the fixed script -> the POMDP
         summary.arms[arm_label(arm)] = trial
         summary.comparisons.append(Comparison(
             name, arm_label(first.options), arm_label(second.options),
@@ -119,7 +126,8 @@ def describe(summary: TrialSummary) -> str:
              f"{t.episodes_per_s:.2f} episodes/s)"]
     if t.scenario == RAMCIP:
         lines.append("  (the RAMCIP scenario runs on carebook.trials.ramcip_world, a simulated "
-                     "world of task calls, until the POMDP drives the tasks on the home)")
+                     "world of task calls; plan = the plan tree of pddl/ramcip, script = "
+                     "Table 1's fixed script)")
         seed = SEED_TABLE2["correct"] / SEED_TABLE2["runs"]
         lines.append(f"Table 2: {summary.success}   seed: {SEED_TABLE2['correct']} of "
                      f"{SEED_TABLE2['runs']} = {100 * seed:.2f} %")
