@@ -84,5 +84,8 @@ def test_a_customised_version_is_compared_with_the_baseline_on_the_same_seeds(tm
     # the customised protocol plays the caregiver's video where the reminder failed
     failed = [r for r in customised if any("check_sensor" in p and "is_off" in p
                                            for p in r["path"])]
-    assert all(any(p.startswith("show_video(") for p in r["path"]) for r in failed)
-    assert metrics["steps"]["b"] >= metrics["steps"]["a"]
+    assert failed and all(any(p.startswith("show_video(") for p in r["path"]) for r in failed)
+    # seed 0, late stage: the video brings the person to the medication where the baseline
+    # called the caregiver -- more steps, fewer calls, on the same evenings
+    assert metrics["steps"]["b"] > metrics["steps"]["a"]
+    assert metrics["calls_made"]["b"] < metrics["calls_made"]["a"]
