@@ -135,3 +135,19 @@ def test_bad_verdict_rules_and_a_true_if_no_task_returns_are_refused(tmp_path):
 def test_the_rules_name_both_verdicts(protocol):
     rules = verdict_rules(protocol)
     assert set(rules) == {"medication_taken", "medication_not_taken"}
+
+
+def test_carebook_run_ramcip_decider_plan_runs_the_plan_tree_on_the_robot(capsys):
+    import json
+
+    from carebook.cli import main
+
+    assert main(["run", "ramcip", "--decider", "plan", "--seed", "0", "--profile", "early",
+                 "--script", "takes_medication_2000", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["decider"] == "plan" and doc["protocol"] == "ramcip"
+    assert [s["task"] for s in doc["steps"]] == ["look_for_person",
+                                                 "search_and_approach_person",
+                                                 "remind_medication", "monitor"]
+    assert (doc["verdict"], doc["belief"]) == ("medication_taken", 1.0)
+    assert doc["truth"]["medication_taken"] and doc["correct"]

@@ -2,7 +2,9 @@
 §5–6): the schedule triggers, the POMDP decides, the tasks run in the simulated home, and
 the verdict (``medication taken: yes, belief 0.97``) is printed beside the ground truth.
 
-``--json`` prints the episode with ``"belief"`` and ``"truth"``; ``--log`` writes the
+``--decider plan`` runs the plan tree of ``pddl/ramcip`` (the same scenario as a
+contingent protocol, the same task calls) on the same evening.  ``--json`` prints the
+episode with ``"belief"`` and ``"truth"``; ``--log`` writes the
 JSON-lines episode log (a ``belief`` event after each observation).  Exit 0 for any
 verdict, 2 for bad input.  Heavy imports happen inside :func:`run_ramcip_command`.
 """
@@ -25,9 +27,15 @@ def run_ramcip_command(args: argparse.Namespace) -> int:
         raise CarebookError(f"carebook run ramcip does not take {', '.join(given)}")
     from carebook.executive.ramcip import run_ramcip
 
-    result = run_ramcip(seed=args.seed, profile=args.profile, script=args.script,
-                        decider=args.decider or "pomdp", layout=args.layout, start=args.start,
-                        log=args.log)
+    if args.decider == "plan":  # the plan tree of pddl/ramcip on the same evening
+        from carebook.executive.ramcip_plan import run_ramcip_plan
+
+        result = run_ramcip_plan(seed=args.seed, profile=args.profile, script=args.script,
+                                 layout=args.layout, start=args.start, log=args.log)
+    else:
+        result = run_ramcip(seed=args.seed, profile=args.profile, script=args.script,
+                            decider=args.decider or "pomdp", layout=args.layout,
+                            start=args.start, log=args.log)
     if args.json:
         print(json.dumps(result.to_json(), indent=2))
     else:

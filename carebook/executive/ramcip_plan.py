@@ -215,3 +215,46 @@ class RamcipPlanDecider:
                 return
         self._verdict = Verdict(VERDICTS[1], f"{inner.reason}; the plan ended without "
                                 "learning whether the medication was taken", UNDECIDED)
+
+
+def run_ramcip_plan(*, seed: int = 0, profile: str = "middle", script: str | None = None,
+                    layout: str = "default", start: str | None = None,
+                    log: str | os.PathLike[str] | None = None):
+    """One RAMCIP evening on the robot driven by ``pddl/ramcip``'s plan tree.
+
+    The home is set up as :func:`carebook.executive.ramcip.run_ramcip` sets it up for the
+    POMDP (the episode file's start, pill box and bindings; ``script`` as there), so the
+    two deciders meet the same seeded evening; the verdict is scored against the person's
+    log.  Returns a :class:`~carebook.executive.ramcip.RamcipResult` (decider ``plan``).
+    """
+    import time
+    from pathlib import Path
+
+    from carebook.executive.episode import run_episode
+    from carebook.executive.ramcip import RamcipResult, load_setup
+    from carebook.executive.runner import ROUTINE
+    from carebook.home import Home, load_layout
+    from carebook.skills.manipulation.arm_control import manipulation_options
+
+    setup = load_setup()
+    plan_of_home = load_layout(layout)
+    protocol = ramcip_protocol(plan_of_home, landmarks=setup.bindings.landmarks)
+    scenario = script or setup.episode.get("script")
+    wall0 = time.perf_counter()
+    with Home(plan_of_home, seed=seed, start=start or setup.episode.get("start", "19:55"),
+              behaviour=profile, script=None if scenario in (None, ROUTINE) else scenario,
+              options=manipulation_options()) as home:
+        events = EpisodeLog(lambda: home.clock.now)
+        box = setup.pill_box_for(scenario)
+        home.place_object("pill_box", at=tuple(box["at"]), on=box["surface"])
+        episode = run_episode(protocol, home, decider=RamcipPlanDecider(protocol, log=events),
+                              log=events, hours=float(setup.episode.get("hours", 2)))
+        truth = [{"t": round(e.time, 3), "what": e.what, "detail": e.detail}
+                 for e in home.person.log
+                 if e.what in ("took_medication", "forgot_medication", "could_not_find_pill_box")]
+        taken = any(e["what"] == "took_medication" for e in truth)
+        events.write("truth", medication_taken=taken, events=truth)
+    episode.wall_s = time.perf_counter() - wall0
+    if log is not None:
+        events.save(Path(log))
+    return RamcipResult(seed, profile, scenario, "plan", episode, taken, truth)
