@@ -39,6 +39,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--decider", choices=("plan", "pomdp", "script"), default=None,
                         help="ramcip: pomdp (default), plan (the plan tree of pddl/ramcip) "
                         "or script (Table 1's fixed script); the care protocols run plan")
+    parser.add_argument("--world", choices=("tasks", "home"), default="tasks",
+                        help="ramcip: tasks (a simulated world of task calls, fast; default) "
+                        "or home (the real task layer on the pybullet home: slow, a few "
+                        "episodes; pomdp or plan)")
     parser.add_argument("--recovery", action="store_true",
                         help="carebook's recovery on: diagnosed faults re-run the skill "
                         "(default: off, as the seed)")
@@ -79,6 +83,9 @@ def run(args: argparse.Namespace) -> int:
         _check_protocol(scenario, args.version, args.store)
     elif args.version is not None:
         raise TrialError("--version applies to a care protocol, not to ramcip")
+    if args.world == "home" and (scenario != RAMCIP or decider == "script" or args.recovery):
+        raise TrialError("--world home runs the ramcip scenario with the pomdp or the plan "
+                         "decider, without --recovery (the home's skills fail on their own)")
     dask = args.dask
     if dask is not None:
         dask = _client(dask)
@@ -86,7 +93,8 @@ def run(args: argparse.Namespace) -> int:
     store = str(args.store) if args.store else None
     main = run_trial(scenario, args.episodes, args.seed, faults, decider=decider,
                      recovery=args.recovery, version=args.version, store=store,
-                     profile=args.profile, workers=args.workers, dask=dask, progress=progress)
+                     profile=args.profile, workers=args.workers, dask=dask, progress=progress,
+                     world=args.world)
     summary = (compare(main, faults, store=store, workers=args.workers, dask=dask,
                        progress=progress) if args.compare else summarise(main))
     if args.report is not None:

@@ -219,7 +219,7 @@ class RamcipPlanDecider:
 
 def run_ramcip_plan(*, seed: int = 0, profile: str = "middle", script: str | None = None,
                     layout: str = "default", start: str | None = None,
-                    log: str | os.PathLike[str] | None = None):
+                    log: str | os.PathLike[str] | None = None, on_trigger: Any = None):
     """One RAMCIP evening on the robot driven by ``pddl/ramcip``'s plan tree.
 
     The home is set up as :func:`carebook.executive.ramcip.run_ramcip` sets it up for the
@@ -248,7 +248,8 @@ def run_ramcip_plan(*, seed: int = 0, profile: str = "middle", script: str | Non
         box = setup.pill_box_for(scenario)
         home.place_object("pill_box", at=tuple(box["at"]), on=box["surface"])
         episode = run_episode(protocol, home, decider=RamcipPlanDecider(protocol, log=events),
-                              log=events, hours=float(setup.episode.get("hours", 2)))
+                              log=events, hours=float(setup.episode.get("hours", 2)),
+                              on_trigger=on_trigger)
         truth = [{"t": round(e.time, 3), "what": e.what, "detail": e.detail}
                  for e in home.person.log
                  if e.what in ("took_medication", "forgot_medication", "could_not_find_pill_box")]

@@ -45,16 +45,18 @@ def episode_seed(seed: int, index: int) -> int:
 
 def specs(scenario: str, episodes: int, seed: int, faults: FaultModel, *,
           decider: str = "pomdp", recovery: bool = False, version: int | None = None,
-          store: str | None = None, profile: str = "middle") -> list[EpisodeSpec]:
+          store: str | None = None, profile: str = "middle",
+          world: str = "tasks") -> list[EpisodeSpec]:
     """The episodes of a trial, each with its own seed."""
     return [EpisodeSpec(scenario, episode_seed(seed, i), faults, decider, recovery, version,
-                        store, profile, i) for i in range(episodes)]
+                        store, profile, i, world) for i in range(episodes)]
 
 
 def run_trial(scenario: str, episodes: int, seed: int, faults: FaultModel, *,
               decider: str = "pomdp", recovery: bool = False, version: int | None = None,
               store: str | None = None, profile: str = "middle", workers: int = 1,
-              dask: str | object | None = None, progress: bool = False) -> Trial:
+              dask: str | object | None = None, progress: bool = False,
+              world: str = "tasks") -> Trial:
     """Run ``episodes`` seeded episodes of ``scenario`` and return their records.
 
     Parameters
@@ -66,9 +68,12 @@ def run_trial(scenario: str, episodes: int, seed: int, faults: FaultModel, *,
         it takes precedence over ``workers``.
     progress
         Show a tqdm progress bar.
+    world
+        ``ramcip``: ``tasks`` (the world of task calls, fast) or ``home`` (the real task
+        layer on the pybullet home, :mod:`carebook.trials.ramcip_home`, slow).
     """
     batch = specs(scenario, episodes, seed, faults, decider=decider, recovery=recovery,
-                  version=version, store=store, profile=profile)
+                  version=version, store=store, profile=profile, world=world)
     t = time.perf_counter()
     if dask is not None:
         records, engine = _on_dask(batch, dask, progress), f"dask {_address(dask)}"
@@ -78,7 +83,7 @@ def run_trial(scenario: str, episodes: int, seed: int, faults: FaultModel, *,
         records, engine = _collect(map(run_spec, batch), len(batch), progress), "serial"
     return Trial(scenario, seed, faults.name, records, engine, time.perf_counter() - t,
                  {"decider": decider, "recovery": recovery, "version": version,
-                  "profile": profile, "episodes": episodes})
+                  "profile": profile, "episodes": episodes, "world": world})
 
 
 def rerun(trial_specs: list[EpisodeSpec], **changes) -> list[EpisodeSpec]:

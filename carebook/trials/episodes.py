@@ -56,6 +56,7 @@ class EpisodeSpec:
     store: str | None = None
     profile: str = "middle"
     index: int = 0
+    world: str = "tasks"  # ramcip: "tasks" (RamcipWorld) or "home" (the pybullet home)
 
 
 @dataclass
@@ -87,6 +88,10 @@ class EpisodeRecord:
 def run_spec(spec: EpisodeSpec) -> EpisodeRecord:
     """Run one episode; a crash becomes a ``crashed`` record with its traceback."""
     try:
+        if spec.scenario == RAMCIP and spec.world == "home":
+            from carebook.trials.ramcip_home import run_home_spec
+
+            return run_home_spec(spec)
         if spec.scenario == RAMCIP:
             return _ramcip(spec)
         return _protocol(spec)

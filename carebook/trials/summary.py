@@ -88,19 +88,24 @@ def compare(main: Trial, faults: FaultModel, *, store: str | None = None,
     options = dict(main.options)
     episodes = len(main.records)
     arms: list[tuple[str, dict]] = []
+    home = options.get("world") == "home"
     if main.scenario == RAMCIP:
         other = "plan" if options["decider"] == "pomdp" else "pomdp"
         arms.append(("deciders", {**options, "decider": other}))
-        if "script" not in (options["decider"], other):
+        if home:
+            pass  # the home runs the plan tree and the POMDP; its skills fail on their own
+        elif "script" not in (options["decider"], other):
             arms.append(("script", {**options, "decider": "script"}))
-        arms.append(("recovery", {**options, "recovery": not options["recovery"]}))
+        if not home:
+            arms.append(("recovery", {**options, "recovery": not options["recovery"]}))
     elif options.get("version"):
         arms.append(("versions", {**options, "version": None}))
     for name, arm in arms:
         trial = run_trial(main.scenario, episodes, main.seed, faults,
                           decider=arm["decider"], recovery=arm["recovery"],
                           version=arm["version"], store=store, profile=arm["profile"],
-                          workers=workers, dask=dask, progress=progress)
+                          workers=workers, dask=dask, progress=progress,
+                          world=arm.get("world", "tasks"))
         first, second = (trial, main) if name == "versions" else (main, trial)
         if name == "recovery" and options["recovery"]:
             first, second = trial, main  # always recovery off -> on
@@ -124,10 +129,14 @@ def describe(summary: TrialSummary) -> str:
     lines = [f"{t.scenario}: {len(t.records)} episodes, seed {t.seed}, faults {t.faults}, "
              f"{arm_label(t.options)} ({t.engine}, {t.wall_s:.1f} s, "
              f"{t.episodes_per_s:.2f} episodes/s)"]
-    if t.scenario == RAMCIP:
+    if t.scenario == RAMCIP and t.options.get("world") == "home":
+        lines.append("  (the RAMCIP scenario on the pybullet home: the real task layer, its "
+                     "skills failing on their own; plan = the plan tree of pddl/ramcip)")
+    elif t.scenario == RAMCIP:
         lines.append("  (the RAMCIP scenario runs on carebook.trials.ramcip_world, a simulated "
                      "world of task calls; plan = the plan tree of pddl/ramcip, script = "
                      "Table 1's fixed script)")
+    if t.scenario == RAMCIP:
         seed = SEED_TABLE2["correct"] / SEED_TABLE2["runs"]
         lines.append(f"Table 2: {summary.success}   seed: {SEED_TABLE2['correct']} of "
                      f"{SEED_TABLE2['runs']} = {100 * seed:.2f} %")
