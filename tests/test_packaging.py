@@ -33,8 +33,8 @@ def test_source_checkout_finds_its_data():
 
 def test_wheel_ships_protocols_and_assets(wheel):
     names = set(zipfile.ZipFile(wheel).namelist())
-    for protocol in ("medication", "wandering"):
-        for part in ("domain.pddl", "problem.pddl"):
+    for protocol in ("medication", "wandering", "ramcip"):
+        for part in ("domain.pddl", "problem.pddl", "protocol.yaml"):
             assert f"carebook/_data/pddl/{protocol}/{part}" in names
     assert "carebook/_data/assets/language/en.yaml" in names
     assert "carebook/cli.py" in names
@@ -68,9 +68,11 @@ def test_installed_wheel_plans_and_lists_the_shipped_protocols_by_name(wheel, tm
         return json.loads(done.stdout)
 
     listed = carebook_json("protocols", "list")
-    assert [p["name"] for p in listed] == ["medication", "wandering"]
+    assert [p["name"] for p in listed] == ["medication", "ramcip", "wandering"]
     data = site / "carebook" / "_data" / "pddl"
     assert [Path(p["domain"]) for p in listed] == [data / "medication" / "domain.pddl",
+                                                   data / "ramcip" / "domain.pddl",
                                                    data / "wandering" / "domain.pddl"]
-    assert all(p["customisable"] for p in listed)
+    # RAMCIP's scenario has no caregiver questionnaire; the seed-000 protocols do
+    assert [p["customisable"] for p in listed] == [True, False, True]
     assert carebook_json("plan", "medication")["status"] == "solved"
