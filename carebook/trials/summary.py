@@ -80,29 +80,41 @@ def compare(main: Trial, faults: FaultModel, *, store: str | None = None,
             workers: int = 1, dask=None, progress: bool = False) -> TrialSummary:
     """Summarise ``main`` and run its paired arms on the same seeds.
 
-    For ``ramcip``: the other decider (plan tree = Table 1's script vs POMDP) and recovery
-    flipped; for a care protocol run at a version: the baseline (version 0).
+    For ``ramcip``: the plan tree (``pddl/ramcip``) against the POMDP, Table 1's fixed
+    script against the POMDP, and recovery flipped; for a care protocol run at a
+    version: the baseline (version 0).
     """
     summary = summarise(main)
     options = dict(main.options)
     episodes = len(main.records)
     arms: list[tuple[str, dict]] = []
+    home = options.get("world") == "home"
     if main.scenario == RAMCIP:
         other = "plan" if options["decider"] == "pomdp" else "pomdp"
         arms.append(("deciders", {**options, "decider": other}))
-        arms.append(("recovery", {**options, "recovery": not options["recovery"]}))
+        if home:
+            pass  # the home runs the plan tree and the POMDP; its skills fail on their own
+        elif "script" not in (options["decider"], other):
+            arms.append(("script", {**options, "decider": "script"}))
+        if not home:
+            arms.append(("recovery", {**options, "recovery": not options["recovery"]}))
     elif options.get("version"):
         arms.append(("versions", {**options, "version": None}))
     for name, arm in arms:
         trial = run_trial(main.scenario, episodes, main.seed, faults,
                           decider=arm["decider"], recovery=arm["recovery"],
                           version=arm["version"], store=store, profile=arm["profile"],
-                          workers=workers, dask=dask, progress=progress)
+                          workers=workers, dask=dask, progress=progress,
+                          world=arm.get("world", "tasks"))
         first, second = (trial, main) if name == "versions" else (main, trial)
         if name == "recovery" and options["recovery"]:
             first, second = trial, main  # always recovery off -> on
         if name == "deciders" and options["decider"] == "pomdp":
-            first, second = trial, main  # always plan -> pomdp
+            first, second = trial, main  # always plan (or script) -> pomdp
+        if name == "script":
+            pomdp = main if options["decider"] == "pomdp" else summary.arms.get(
+                arm_label({**options, "decider": "pomdp"}), main)
+            first, second = trial, pomdp  # the fixed script -> the POMDP
         summary.arms[arm_label(arm)] = trial
         summary.comparisons.append(Comparison(
             name, arm_label(first.options), arm_label(second.options),
@@ -117,9 +129,14 @@ def describe(summary: TrialSummary) -> str:
     lines = [f"{t.scenario}: {len(t.records)} episodes, seed {t.seed}, faults {t.faults}, "
              f"{arm_label(t.options)} ({t.engine}, {t.wall_s:.1f} s, "
              f"{t.episodes_per_s:.2f} episodes/s)"]
-    if t.scenario == RAMCIP:
+    if t.scenario == RAMCIP and t.options.get("world") == "home":
+        lines.append("  (the RAMCIP scenario on the pybullet home: the real task layer, its "
+                     "skills failing on their own; plan = the plan tree of pddl/ramcip)")
+    elif t.scenario == RAMCIP:
         lines.append("  (the RAMCIP scenario runs on carebook.trials.ramcip_world, a simulated "
-                     "world of task calls, until the POMDP drives the tasks on the home)")
+                     "world of task calls; plan = the plan tree of pddl/ramcip, script = "
+                     "Table 1's fixed script)")
+    if t.scenario == RAMCIP:
         seed = SEED_TABLE2["correct"] / SEED_TABLE2["runs"]
         lines.append(f"Table 2: {summary.success}   seed: {SEED_TABLE2['correct']} of "
                      f"{SEED_TABLE2['runs']} = {100 * seed:.2f} %")
