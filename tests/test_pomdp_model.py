@@ -255,3 +255,29 @@ def test_black_box_and_belief_draw_by_their_probabilities(model):
     picks = [belief.random().medication for _ in range(4000)]
     assert abs(picks.count("taken_before") / 4000 - 0.6) < 0.03
     assert set(picks) == {"taken_before", "not_taken"}
+
+
+def test_the_black_box_ends_the_scenario_at_l0(model):
+    """``S{L-0}`` is absorbing and worth 0 under Monitor: POUCT's black box reports one
+    macro step past any search depth, reward 0, whatever the action; one step short of
+    it, the draw is an ordinary step with the model's reward."""
+    import random
+
+    from carebook.pomdp.model import REST, RamcipBlackbox
+
+    sp = model.spaces
+    box = RamcipBlackbox(sp, random.Random(3))
+    for medication in ("not_taken", "taken_before"):
+        end = sp.state("L0", medication)
+        for action in sp.actions:
+            s2, o, r, n = box.sample(end, action)
+            assert (s2, r, n) == (end, 0.0, REST) and o.action == action.name
+    s, a = sp.state("H7", "not_taken"), sp.action("Act7")
+    draws = [box.sample(s, a) for _ in range(300)]
+    assert all(n == 1 for *_, n in draws)
+    done = [d for d in draws if d[0].stage == "L0"]
+    assert done and all(r == model.reward_model.reward(s, a, d[0]) for d, (*_, r, _) in
+                        zip(done, done, strict=True))
+    # the shared observation objects are the ones the spaces list
+    assert sp.observation(a, 2) is model.observations[2 * a.index + 1]
+    assert sp.observation(a, 2).name == "Act7_w2"

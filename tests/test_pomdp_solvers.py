@@ -152,6 +152,24 @@ def test_pouct_is_seeded_and_takes_the_clear_actions(model, tables):
     assert pouct_action(model, tables.b0, options) == pouct_action(model, tables.b0, options)
 
 
+def test_pouct_simulations_stop_where_the_scenario_ends(model, tables):
+    """One step from the end (``S{H-7}``, holding the box at the shelf), a simulation
+    draws a step or two, not ``max_depth`` of them: the black box ends it at ``S{L-0}``."""
+    from carebook.pomdp.online import make_pouct
+
+    options = PouctOptions(num_sims=200, seed=2)
+    held = _point(model, tables, "H7")
+    agent = model.agent(options.seed, {s: float(p) for s, p in zip(model.states, held,
+                                                                  strict=True) if p > 0},
+                        generative=True)
+    box, calls = agent.generative_model, []
+    draw = box.sample
+    box.sample = lambda s, a: calls.append(s.stage) or draw(s, a)
+    assert make_pouct(model, agent, options).plan(agent).name == "Act7"
+    assert len(calls) < 6 * options.num_sims < options.max_depth * options.num_sims
+    assert agent.tree[model.spaces.action("Act7")].value > 0  # the scenario resolved
+
+
 def test_online_and_offline_agree_often(model, tables, alphas):
     agreement = online_offline_agreement(model, tables, alphas, samples=8,
                                          options=PouctOptions(num_sims=400), seed=1)

@@ -26,6 +26,7 @@ fixed order.  Each model draws from its own seeded ``random.Random``.
 """
 from __future__ import annotations
 
+import bisect
 import itertools
 import random
 from functools import cached_property
@@ -42,7 +43,7 @@ from carebook.pomdp.spaces import (
     RamcipState,
 )
 
-__all__ = ["TAKEN", "RamcipAction", "RamcipBlackbox", "RamcipModel", "RamcipObservation",
+__all__ = ["REST", "TAKEN", "RamcipAction", "RamcipBlackbox", "RamcipModel", "RamcipObservation",
            "RamcipObservationModel", "RamcipPolicyModel", "RamcipRewardModel", "RamcipSpaces",
            "RamcipState", "RamcipTransitionModel", "SeededHistogram", "script_action"]
 
@@ -275,18 +276,29 @@ def _merge(pairs: list[tuple[RamcipState, float]]) -> list[tuple[RamcipState, fl
 
 
 class RamcipBlackbox(pomdp_py.BlackboxModel):
-    """``(s', o, r) ~ G(s, a)`` in one draw, from the same models (pomdp-py's black box).
+    """``(s', o, r, n) ~ G(s, a)`` in one draw, from the same models (pomdp-py's black box).
 
-    POUCT needs only samples; drawing the joint outcome of ``(s, a)`` from one cached
-    table costs one call per simulated step instead of three.
+    POUCT needs only samples; drawing the joint outcome of ``(s, a)`` from one table
+    costs one call per simulated step instead of three.  The tables are lists indexed by
+    the state's and the action's positions (no tuple built, no hash computed per draw),
+    filled on first use.
+
+    ``S{L-0}`` ends the scenario: it is absorbing and ``Monitor`` holds it at reward 0
+    for ever, so its value is exactly 0.  A draw from it is reported as one macro step
+    of :data:`REST` steps (pomdp-py's ``n_steps``, the options' mechanism) with reward 0:
+    the search and its rollouts stop there instead of simulating ``Monitor`` to
+    ``max_depth`` (half of every rollout at depth 30).  :meth:`outcomes` keeps the
+    model's one-step outcomes.
     """
 
     def __init__(self, spaces: RamcipSpaces, rng: random.Random | None = None):
         self.spaces, self.rng = spaces, rng or random.Random(0)
+        self._random = self.rng.random
         self._transitions = RamcipTransitionModel(spaces)
         self._observations = RamcipObservationModel(spaces)
         self._rewards = RamcipRewardModel(spaces)
-        self._table: dict[tuple[RamcipState, RamcipAction], tuple[list, list[float]]] = {}
+        self._rows: list[list[tuple | None]] = [[None] * len(spaces.actions)
+                                                for _ in spaces.states]
 
     def outcomes(self, state: RamcipState, action: RamcipAction
                  ) -> list[tuple[tuple[RamcipState, RamcipObservation, float, int], float]]:
@@ -297,14 +309,31 @@ class RamcipBlackbox(pomdp_py.BlackboxModel):
             p1 = self._observations.p_w1(s2, action)
             for index, q in ((1, p1), (2, 1.0 - p1)):
                 if p * q > 0:
-                    out.append(((s2, RamcipObservation(action.name, index), r, 1), p * q))
+                    out.append(((s2, self.spaces.observation(action, index), r, 1), p * q))
         return out
 
+    def _entry(self, state: RamcipState, action: RamcipAction) -> tuple:
+        """``(outcomes, cumulative)``; ``cumulative`` is ``None`` for a sure outcome."""
+        pairs = self.outcomes(state, action)
+        if state.stage == "L0":  # the scenario is over (class docstring)
+            pairs = [((s2, o, 0.0, REST), p) for (s2, o, _, _), p in pairs]
+        if len(pairs) == 1:
+            return pairs[0][0], None
+        cumulative = list(itertools.accumulate(p for _, p in pairs))
+        cumulative = [c / cumulative[-1] for c in cumulative[:-1]] + [1.0]
+        return [o for o, _ in pairs], cumulative
+
     def sample(self, state, action):
-        key = (state, action)
-        if key not in self._table:
-            pairs = self.outcomes(state, action)
-            self._table[key] = ([o for o, _ in pairs],
-                                list(itertools.accumulate(p for _, p in pairs)))
-        outcomes, cumulative = self._table[key]
-        return draw(self.rng, outcomes, cumulative)
+        row = self._rows[state.index]
+        entry = row[action.index]
+        if entry is None:
+            entry = row[action.index] = self._entry(state, action)
+        outcomes, cumulative = entry
+        if cumulative is None:
+            return outcomes
+        return outcomes[bisect.bisect(cumulative, self._random())]
+
+
+#: pomdp-py ``n_steps`` of the macro step that ends a scenario at ``S{L-0}``: more than
+#: any ``max_depth``, so the search and the rollout stop there.
+REST = 1 << 20

@@ -26,7 +26,9 @@ class PouctOptions:
     """POUCT's knobs (pomdp-py's names)."""
 
     num_sims: int = 1000  # [simulations] per decision
-    max_depth: int = 30  # [steps] of the search tree and rollouts (Table 1's chain is ~15)
+    #: [steps] of the search tree and rollouts (Table 1's chain is ~15, retries on top);
+    #: a simulation that reaches S{L-0} stops there (RamcipBlackbox's macro step)
+    max_depth: int = 30
     exploration_const: float = 30.0  # UCB1's c, between the action gaps (~5) and the rewards (±50)
     seed: int = 0
 

@@ -29,18 +29,26 @@ class RamcipPolicyModel(pomdp_py.RolloutPolicy):
     def __init__(self, spaces: RamcipSpaces, rng: random.Random | None = None,
                  preferred: float = 0.95):
         self.spaces, self.rng, self.preferred = spaces, rng or random.Random(0), preferred
+        self._random = self.rng.random
+        self._actions = tuple(spaces.actions)
         self._explore = [a for a in spaces.actions if a.name != "Monitor"]
+        #: per state (its index), the script's action where no history is needed
+        self._script = [None if _needs_history(s) else spaces.action(script_action(spaces, s, ()))
+                        for s in spaces.states]
 
     def get_all_actions(self, state=None, history=None):
-        return list(self.spaces.actions)
+        return self._actions  # pomdp-py only iterates over them (once per new tree node)
 
     def sample(self, state):
         return self.rng.choice(self.spaces.actions)
 
     def rollout(self, state, history=None):
-        if self.rng.random() < self.preferred:
-            return self.spaces.action(script_action(self.spaces, state, history or ()))
-        return self.rng.choice(self._explore)
+        if self._random() < self.preferred:
+            action = self._script[state.index]
+            if action is None:
+                action = self.spaces.action(script_action(self.spaces, state, history or ()))
+            return action
+        return self._explore[int(self._random() * len(self._explore))]
 
 
 def script_action(spaces: RamcipSpaces, state: RamcipState, history) -> str:
@@ -57,6 +65,11 @@ def script_action(spaces: RamcipSpaces, state: RamcipState, history) -> str:
     if state.stage == "M3":
         return "Act6" if _last_answer(history, "Perc3") == 1 else "Dial1"
     return spaces.own_action[state.stage]
+
+
+def _needs_history(state: RamcipState) -> bool:
+    """Whether :func:`script_action` looks at the observations for ``state``."""
+    return not state.fault and state.stage in ("H2", "M3")
 
 
 def _last_answer(history, action: str) -> int | None:

@@ -21,6 +21,7 @@ class RamcipState(pomdp_py.State):
     def __init__(self, stage: str, medication: str, fault: bool = False, level: str = ""):
         self.stage, self.medication, self.fault, self.level = stage, medication, fault, level
         self._hash = hash((stage, medication, fault))
+        self.index = -1  # position in RamcipSpaces.states (set there): the samplers' tables
 
     @property
     def taken(self) -> bool:
@@ -46,6 +47,7 @@ class RamcipAction(pomdp_py.Action):
     def __init__(self, name: str, group: str):
         self.name, self.group = name, group
         self._hash = hash(name)
+        self.index = -1  # position in RamcipSpaces.actions (set there)
 
     def __hash__(self) -> int:
         return self._hash
@@ -62,17 +64,18 @@ class RamcipObservation(pomdp_py.Observation):
 
     def __init__(self, action: str, index: int):
         self.action, self.index = action, index
+        self._hash = hash((action, index))  # POUCT's tree looks observations up per step
 
     @property
     def name(self) -> str:
         return f"{self.action}_w{self.index}"
 
     def __hash__(self) -> int:
-        return hash((self.action, self.index))
+        return self._hash
 
     def __eq__(self, other: object) -> bool:
-        return (isinstance(other, RamcipObservation) and self.action == other.action
-                and self.index == other.index)
+        return self is other or (isinstance(other, RamcipObservation)
+                                 and self.action == other.action and self.index == other.index)
 
     def __repr__(self) -> str:
         return f"Ω{{{self.action}_ω{self.index}}}"
@@ -92,6 +95,10 @@ class RamcipSpaces:
         self.states: list[RamcipState] = states
         self.actions = [RamcipAction(n, s.group) for n, s in params.actions.items()]
         self.observations = [RamcipObservation(a.name, i) for a in self.actions for i in (1, 2)]
+        for i, item in enumerate(states):
+            item.index = i
+        for i, item in enumerate(self.actions):
+            item.index = i
         self._by_key = {s._key(): s for s in states}
         #: per stage, the first action that applies there (Monitor at L0)
         self.own_action = {stage: next((n for n, spec in params.actions.items()
@@ -105,3 +112,7 @@ class RamcipSpaces:
 
     def action(self, name: str) -> RamcipAction:
         return self._action_by_name[name]
+
+    def observation(self, action: RamcipAction, index: int) -> RamcipObservation:
+        """The shared observation object ``<action>_w<index>``."""
+        return self.observations[2 * action.index + index - 1]
