@@ -11,7 +11,7 @@
 #
 # action: {task: NAME, args: [...], w1: SYMBOL, w2: SYMBOL}
 Perc1: {task: look_for_person, args: [], w1: person_is_found, w2: person_is_not_found}
-Act1: {task: search_and_approach_person, args: [], w1: person_is_approached, w2: person_is_not_approached}
+Act1: {task: approach_person, args: [], w1: person_is_approached, w2: person_is_not_approached}
 Com1: {task: remind_medication, args: [medication_reminder], w1: person_says_taken, w2: person_says_not_taken}
 Act2: {task: fetch_pill_box, args: [navigate, shelf], w1: parked_at_shelf, w2: not_parked_at_shelf}
 Perc2: {task: fetch_pill_box, args: [detect, shelf], w1: pill_box_detected, w2: pill_box_not_detected}

@@ -188,6 +188,9 @@ class RamcipResult:
     observations: list[str] = field(default_factory=list)
     beliefs: list[float] = field(default_factory=list)  # p(taken) at b0, then after each
     history: list = field(default_factory=list)  # the decider's DecisionSteps (for plots)
+    #: where the pill box is when the episode ends (its surface, or ``None`` if held)
+    pill_box_on: str | None = None
+    pill_box_stored_on: str = ""  # its storage place (the episode's ``shelf`` binding)
 
     @property
     def verdict(self):
@@ -204,12 +207,19 @@ class RamcipResult:
             return False
         return (self.verdict.kind == "medication_taken") == self.taken
 
+    @property
+    def pill_box_returned(self) -> bool:
+        """The pill box is back at its storage place."""
+        return self.pill_box_on == self.pill_box_stored_on
+
     def to_json(self) -> dict[str, Any]:
         out = self.episode.to_json()
         out.update({"pipeline": "ramcip", "decider": self.decider, "seed": self.seed,
                     "profile": self.profile, "script": self.script, "belief": self.belief,
                     "truth": {"medication_taken": self.taken, "events": self.truth},
                     "correct": self.correct, "actions": self.actions,
+                    "pill_box": {"on": self.pill_box_on, "stored_on": self.pill_box_stored_on,
+                                 "returned": self.pill_box_returned},
                     "observations": self.observations,
                     "beliefs": [round(b, 6) for b in self.beliefs]})
         return out
@@ -225,6 +235,11 @@ class RamcipResult:
             lines.insert(-1, f"medication taken: {said}, belief {self.belief:.2f}")
         lines.insert(-1, f"ground truth: the person {'took' if self.taken else 'did not take'} "
                      f"the medication -- the verdict is {'right' if self.correct else 'wrong'}")
+        if self.pill_box_on is not None or self.pill_box_stored_on:
+            where = (f"on the {self.pill_box_on.replace('_', ' ')}" if self.pill_box_on
+                     else "in the robot's hand")
+            lines.insert(-1, f"pill box: {where}"
+                         + (" (its storage place)" if self.pill_box_returned else ""))
         return "\n".join(lines)
 
 
@@ -288,11 +303,13 @@ def run_ramcip(*, seed: int = 0, profile: str = "middle", script: str | None = N
                  if e.what in ("took_medication", "forgot_medication", "could_not_find_pill_box")]
         taken = any(e["what"] == "took_medication" for e in truth)
         events.write("truth", medication_taken=taken, events=truth)
+        box_on = home.semantic_map.where_is("pill_box").parent if home.robot.held is None else None
     episode.wall_s = time.perf_counter() - wall0
     history = chosen.decider.history if chosen is not None else []
     result = RamcipResult(seed, profile, scenario, decider, episode, taken, truth,
                           [s.action for s in history], [s.observation for s in history],
-                          [b["p_taken"] for b in events.of("belief")], list(history))
+                          [b["p_taken"] for b in events.of("belief")], list(history), box_on,
+                          setup.bindings.landmarks.get("shelf", ""))
     if log is not None:
         events.save(Path(log))
     return result

@@ -28,12 +28,21 @@ if TYPE_CHECKING:
 TAKEN, NOT_TAKEN = "medication_taken", "medication_not_taken"
 LEFT_AFTER = 8.0  # [s] the person this long away from the surface after starting: done
 AWAY = 1.8  # [m] from the surface's centre counts as away
+POSES_TRIED = 4  # monitoring poses tried, best view first, before the watch gives up
 
 
 def monitoring_pose(home: Home, surface: str, spot: str = "medication_spot"
                     ) -> tuple[float, float, float]:
     """The surface's parking pose (semantic map) from which the camera, aimed at the
-    surface, sees most of it and of a person standing at ``spot``.
+    surface, sees most of it and of a person standing at ``spot``
+    (the first of :func:`monitoring_poses`)."""
+    return monitoring_poses(home, surface, spot)[0]
+
+
+def monitoring_poses(home: Home, surface: str, spot: str = "medication_spot"
+                     ) -> list[tuple[float, float, float]]:
+    """The surface's parking poses (semantic map), best view first: how much of the
+    surface and of a person standing at ``spot`` the camera sees, aimed at the surface.
 
     Each candidate is scored on the robot's model: the robot is placed there, the head
     aimed, the points projected; the robot is put back afterwards.
@@ -48,7 +57,7 @@ def monitoring_pose(home: Home, surface: str, spot: str = "medication_spot"
         targets += [np.array([x, y, z]) for z in (0.8, 1.2, 1.5)]
     targets = np.array(targets)
     camera = robot_camera(robot)
-    best, best_score = None, -math.inf
+    scored = []
     try:
         for pose in home.semantic_map.parking_poses(surface):
             robot.set_base_pose(pose.x, pose.y, pose.theta)
@@ -58,19 +67,18 @@ def monitoring_pose(home: Home, surface: str, spot: str = "medication_spot"
             seen = camera.visible(targets, (position, rotation))
             score = seen.sum() - 0.1 * float(np.linalg.norm(targets[:, :2].mean(axis=0)
                                                             - position[:2]))
-            if score > best_score:
-                best, best_score = (pose.x, pose.y, pose.theta), score
+            scored.append((-float(score), len(scored), (pose.x, pose.y, pose.theta)))
     finally:
         robot.set_base_pose(*saved_pose)
         robot.set_joint_positions(saved_joints)
-    if best is None:
+    if not scored:
         raise ValueError(f"{surface!r} has no parking poses in the semantic map")
-    return best
+    return [pose for *_, pose in sorted(scored)]
 
 
 def watch_intake(home: Home, surface: str = "kitchen_table", *, timeout: float = 180.0,
-                 seed: int = 0, navigate: bool = True,
-                 options: WatchOptions | None = None) -> tuple[Outcome, WatchReport | None]:
+                 seed: int = 0, navigate: bool = True, options: WatchOptions | None = None,
+                 navigator: Navigator | None = None) -> tuple[Outcome, WatchReport | None]:
     """Monitor the intake and return the outcome with the full perception report.
 
     Parameters
@@ -82,14 +90,23 @@ def watch_intake(home: Home, surface: str = "kitchen_table", *, timeout: float =
     seed
         Seeds the camera's noise.
     navigate
-        Drive to the monitoring pose first (otherwise the robot watches from where it is).
+        Drive to a monitoring pose first (otherwise the robot watches from where it is):
+        the best view of :func:`monitoring_poses` the robot reaches, trying up to
+        :data:`POSES_TRIED` of them (the person may stand on the best one).
+    navigator
+        The navigator to drive with (default: a new one on ``home``).
     """
     if navigate:
-        goal = monitoring_pose(home, surface)
-        drive = Navigator(home).navigate_to(goal)
-        if not drive.succeeded:
+        navigator = navigator or Navigator(home)
+        reasons = []
+        for goal in monitoring_poses(home, surface)[:POSES_TRIED]:
+            drive = navigator.navigate_to(goal)
+            reasons.append(drive.reason)
+            if drive.succeeded:
+                break
+        else:
             return Outcome(NOT_TAKEN, f"the robot could not reach a pose to watch the "
-                           f"{surface} ({drive.reason})", {"observed": False}), None
+                           f"{surface} ({', '.join(reasons)})", {"observed": False}), None
     watcher = IntakeWatcher(home, surface, seed, options)
     found = watcher.start()
     centre = watcher.workspace.outline.mean(axis=0)

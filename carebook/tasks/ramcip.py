@@ -8,6 +8,7 @@ over the skills and the plain pill-box functions (:mod:`carebook.tasks.handling`
 :mod:`carebook.tasks.monitoring`), split into Table 1's steps:
 
 * ``look_for_person`` (Perc1): rooms in order, a turn on the spot, the face seen;
+* ``approach_person`` (Act1): park in front of the person, re-targeting while they walk;
 * ``remind_medication m`` (Com1): the reminder; the person answers whether they took it;
 * ``fetch_pill_box step place`` (Act2 navigate / Perc2 detect / Act3 grasp), from
   wherever the semantic map says the box is — the shelf strategy from a shelf (§4.3.2),
@@ -17,7 +18,7 @@ over the skills and the plain pill-box functions (:mod:`carebook.tasks.handling`
 * ``monitor_intake`` (Perc3): the intake triplets (§3.3, Fig. 5) at the table;
 * ``return_pill_box step place`` (Act6 grasp at the table / Act7 release in storage);
 * ``monitor place`` (Monitor): back to the parking position;
-* ``reset_task`` (SysRes): stop, arm to its ready posture, check the robot is free.
+* ``reset_task`` (SysRes): stop, arm to its driving posture, check the robot is free.
 
 The place symbols (``shelf``, ``table``, ``parking``) resolve through the episode's
 bindings (``landmarks``), as a protocol's PDDL objects do.  Registered on import.
@@ -27,7 +28,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from carebook.tasks.communication import EARSHOT, WORDS_PER_SECOND, _go_to_person_if_far, _within
+from carebook.tasks.communication import (
+    EARSHOT,
+    WORDS_PER_SECOND,
+    _distance_to_person,
+    _within,
+)
 from carebook.tasks.communication import message as message_of
 from carebook.tasks.contract import Outcome
 from carebook.tasks.people import look_around, lookout, room_order
@@ -36,6 +42,14 @@ from carebook.tasks.registry import TaskContext, task
 PILL_BOX = "pill_box"
 PLACES = {"shelf": "high_shelf", "table": "kitchen_table", "parking": "charging_station"}
 INTAKE_WATCH = 150.0  # [s] simulated time the robot watches for the intake (Perc3)
+STOWED = 0.05  # [rad] every arm joint this close to zero: the arm is stowed already
+STOW_TIME = 4.0  # [s] simulated time the arm gets to reach its driving posture
+APPROACH_DEADLINE = 300.0  # [s] simulated time to reach the person before speaking anyway
+APPROACH_LEG = 40.0  # [s] one leg of the approach before it aims at the person again
+MOVED = 0.3  # [m] the person moved this far during a leg: aim again
+GRASP_RING_SLACK = 0.1  # [m] beyond the arm's working reach, for the docking to close
+RESTING_HEIGHT = 0.06  # [m] box centre above the surface top at most (it is 5 cm tall)
+APPROACHED = 2.0  # [m] Act1 has approached: the parking ring in front of a person is 1.3-1.7 m
 
 
 def place(context: TaskContext, symbol: str) -> str:
@@ -77,6 +91,71 @@ def dock(home, target: np.ndarray) -> float:
     return left
 
 
+def stow_arm(home) -> None:
+    """The arm in its driving posture before the base moves: the held box close to the
+    chest (:data:`~carebook.tasks.handling.TUCK`), an empty arm upright over the base
+    (all arm joints at zero, the posture the robot starts in).
+
+    The navigation's footprint is the base *and* the arm (§4.1.2's DWA checks the
+    whole polygon): an arm left reaching over the table after a release makes every
+    velocity unsafe there, and the robot never leaves."""
+    from carebook.skills.manipulation.arm_control import ArmController
+    from carebook.skills.manipulation.kinematics import HandPose
+    from carebook.tasks.handling import TUCK
+
+    robot, dt = home.robot, home.options.dt
+    robot.stop()
+    ctl = ArmController(home)
+    if robot.held is not None:
+        ctl.move_to(HandPose(TUCK, ctl.commanded_pose().rotation))
+        return
+    names = [n for n in ctl.arm.joint_names if n != "elevation_joint"]
+    now = robot.joint_positions(tuple(names))
+    if max(abs(q) for q in now.values()) < STOWED:
+        return
+    robot.set_joint_positions(dict.fromkeys(names, 0.0), teleport=False)
+    for _ in range(int(STOW_TIME / dt)):
+        home.step()
+        if max(abs(q) for q in robot.joint_positions(tuple(names)).values()) < STOWED:
+            break
+
+
+def grasp_parking(navigator, surface: str) -> list:
+    """§4.1.1's two-step grasp parking with the grasp ring drawn at this arm's working
+    reach (:data:`~carebook.tasks.handling.REACH` + :data:`GRASP_RING_SLACK`) instead of
+    the detector's 1 m, falling back to the 1 m ring when no pose fits that close.
+
+    The closest pose of the 1 m ring can face the box across the table's width; the
+    docking then stops at the edge, too far for the grasp ("no initial grasp state is
+    reachable").  On the tighter ring only the sides near the box remain."""
+    from dataclasses import replace
+
+    from carebook.tasks.handling import REACH
+
+    saved = navigator.options
+    navigator.options = replace(saved, parking=replace(saved.parking,
+                                                       arm_reach=REACH + GRASP_RING_SLACK))
+    try:
+        outcomes = navigator.approach_for_grasp(surface, PILL_BOX)
+    finally:
+        navigator.options = saved
+    if outcomes[-1].succeeded:
+        return outcomes
+    return navigator.approach_for_grasp(surface, PILL_BOX)
+
+
+def _resting_on(home, surface: str) -> bool:
+    """The box lies free (not in the robot's hand, nor the person's) on ``surface``, flat."""
+    from carebook.skills.manipulation.grasp_states import surface_of
+
+    if home.robot.held is not None or home.person.holding == PILL_BOX:
+        return False
+    height = surface_of(home, surface).height
+    z = home.object_position(PILL_BOX)[2]
+    return (home.semantic_map.where_is(PILL_BOX).parent == surface
+            and abs(z - height) < RESTING_HEIGHT)
+
+
 def _holding(context: TaskContext) -> bool:
     home = context.home
     return home.robot.held is not None and home.robot.held == home.bodies[PILL_BOX]
@@ -86,6 +165,7 @@ def _holding(context: TaskContext) -> bool:
 def look_for_person(context: TaskContext) -> Outcome:
     """Perc1: look for the person's face room by room (no approach yet)."""
     home = context.home
+    stow_arm(home)
     visited = []
     for room in ["here", *room_order(context)]:
         if room != "here":
@@ -105,9 +185,58 @@ def look_for_person(context: TaskContext) -> Outcome:
                    f"({', '.join(visited)})", {"rooms": visited})
 
 
+def approach_person(context: TaskContext, reach: float = EARSHOT,
+                    deadline: float = APPROACH_DEADLINE) -> bool:
+    """Go to the person until they are within ``reach`` in the robot's room, re-targeting
+    as they move, for at most ``deadline`` simulated seconds; whether the robot got there.
+
+    One approach (§4.1.1's parking pose in front of the person) aims where the person
+    stood when it started; a person walking away leaves that pose behind, and a pose
+    they walk onto stays blocked.  So each leg is short (:data:`APPROACH_LEG`, two
+    candidate poses at most) and the next leg aims at the person's new place.
+    """
+    from dataclasses import replace
+
+    navigator, person = context.navigator, context.home.person
+    end = context.now + deadline
+    legs = 0
+    while not _within(context, reach) and context.now < end:
+        was = np.array(person.position[:2], dtype=float)
+        saved = navigator.options
+        navigator.options = replace(saved, timeout=min(APPROACH_LEG, end - context.now),
+                                    candidates_tried=2)
+        try:
+            drive = navigator.go_to_person()
+        finally:
+            navigator.options = saved
+        legs += 1
+        context.did("approach", reason=drive.reason, leg=legs,
+                    distance=round(_distance_to_person(context), 2))
+        if drive.succeeded and np.hypot(*(person.position[:2] - was)) < MOVED:
+            break  # parked in front of a person who stayed put: as close as it gets
+        if not drive.succeeded and drive.duration < 1.0:
+            context.wait(2.0)  # no pose fits beside the person now: let them move on
+    return _within(context, reach)
+
+
+@task("approach_person", timeout=APPROACH_DEADLINE + 60.0,
+      outcomes=("person_is_approached", "person_is_not_approached"))
+def approach_person_task(context: TaskContext) -> Outcome:
+    """Act1: navigate close to the person Perc1 found (their pose is known, §3.3),
+    following them if they walk (:func:`approach_person`)."""
+    stow_arm(context.home)
+    if approach_person(context, APPROACHED):
+        gap = round(_distance_to_person(context), 2)
+        return Outcome("person_is_approached", f"parked {gap} m from the person in the "
+                       f"{context.home.person.room}", {"distance": gap})
+    return Outcome("person_is_not_approached", f"could not get within {APPROACHED:g} m of "
+                   f"the person in time", {"distance": round(_distance_to_person(context), 2)})
+
+
 def _say(context: TaskContext, name: str) -> tuple[str, str | None, bool]:
     msg = message_of(context, name)
-    _go_to_person_if_far(context, EARSHOT)
+    stow_arm(context.home)
+    approach_person(context, EARSHOT)
     context.home.robot.say(msg.text, context.now)
     context.wait(max(1.0, len(msg.text.split()) / WORDS_PER_SECOND))
     return msg.text, msg.topic, _within(context, EARSHOT)
@@ -165,7 +294,8 @@ def _pick(context: TaskContext, step: str, tag: str) -> Outcome:
     if step == "navigate":
         if surface is None:
             return Outcome(f"not_parked_at_{tag}", "the pill box is not on any surface")
-        return _parked(nav.approach_for_grasp(surface, PILL_BOX), f"parked_at_{tag}",
+        stow_arm(home)
+        return _parked(grasp_parking(nav, surface), f"parked_at_{tag}",
                        f"not_parked_at_{tag}", f"within reach of the pill box on the {surface}")
     if step == "detect":
         if surface is None:
@@ -174,7 +304,10 @@ def _pick(context: TaskContext, step: str, tag: str) -> Outcome:
 
         dock(home, home.object_position(PILL_BOX)[:2])
         arm = home.robot.joint_positions()
-        found = IntakeWatcher(home, surface, home.seed).start()
+        # aim where the semantic map last put the box: from the docked pose a long
+        # counter's centre can lie outside the camera's view of the box
+        expected = np.asarray(home.semantic_map.where_is(PILL_BOX).pose[:3], dtype=float)
+        found = IntakeWatcher(home, surface, home.seed).start(aim=expected)
         home.robot.set_joint_positions(arm)  # the arm back from behind the head
         if PILL_BOX not in found:
             return Outcome("pill_box_not_detected", f"the camera did not find the pill box "
@@ -197,6 +330,7 @@ def _pick(context: TaskContext, step: str, tag: str) -> Outcome:
             ctl, PILL_BOX, observed_box(home, PILL_BOX), surface_of(home, surface))
         detail = {"surface": surface, "strategy": result.strategy,
                   "lifted_m": round(float(result.lifted), 3)}
+        stow_arm(home)  # the box to the chest, or the empty arm back over the base
         if result.success:
             return Outcome("pill_box_grasped", f"holds the pill box from the {surface}", detail)
         return Outcome("pill_box_not_grasped", f"the grasp from the {surface} failed: "
@@ -208,17 +342,16 @@ def _put(context: TaskContext, step: str, surface: str, tag: str) -> Outcome:
     from carebook.skills.manipulation.arm_control import ArmController
     from carebook.skills.manipulation.grasp_states import surface_of
     from carebook.skills.manipulation.grasping import release_on_surface
-    from carebook.skills.manipulation.kinematics import HandPose
     from carebook.skills.navigation.parking import largest_clear_spot
-    from carebook.tasks.handling import TUCK
 
     home = context.home
     if not _holding(context):
+        if step == "release" and _resting_on(home, surface):  # a retry after an off-spot
+            return Outcome("pill_box_released", f"the pill box is on the {surface} already")
         fail = f"not_parked_at_{tag}" if step == "navigate" else "pill_box_not_released"
         return Outcome(fail, "the robot is not holding the pill box")
     if step == "navigate":
-        ctl = ArmController(home)
-        ctl.move_to(HandPose(TUCK, ctl.commanded_pose().rotation))  # carry it close
+        stow_arm(home)  # carry it close
         return _parked(context.navigator.approach_for_release(surface), f"parked_at_{tag}",
                        f"not_parked_at_{tag}", f"in front of the {surface}")
     if step == "release":
@@ -229,9 +362,15 @@ def _put(context: TaskContext, step: str, surface: str, tag: str) -> Outcome:
         dock(home, spot)
         result = release_on_surface(ArmController(home), PILL_BOX, surface_of(home, surface),
                                     spot)
-        detail = {"surface": surface, "spot": [round(float(v), 3) for v in spot]}
+        stow_arm(home)
+        off = float(np.hypot(*(np.asarray(result.rest[:2]) - result.spot)))
+        detail = {"surface": surface, "spot": [round(float(v), 3) for v in result.spot],
+                  "off_spot_m": round(off, 3)}
         if result.success:
             return Outcome("pill_box_released", f"the pill box is on the {surface}", detail)
+        if _resting_on(home, surface):  # let go, it slid: still on the surface, upright
+            return Outcome("pill_box_released", f"the pill box is on the {surface}, "
+                           f"{off * 100:.0f} cm from the spot aimed at", detail)
         return Outcome("pill_box_not_released", f"the release on the {surface} failed: "
                        f"{result.reason}", detail)
     raise ValueError(f"unknown step {step!r}: navigate or release")
@@ -259,6 +398,8 @@ def return_pill_box(context: TaskContext, step: str, where: str) -> Outcome:
         return _pick(context, "grasp", "table")
     if step == "release":
         storage = place(context, where)
+        if not _holding(context) and _resting_on(context.home, storage):
+            return _put(context, "release", storage, "storage")  # back already: say so
         parked = _put(context, "navigate", storage, "storage")
         if parked.symbol != "parked_at_storage":
             return Outcome("pill_box_not_released", parked.reason, parked.detail)
@@ -273,8 +414,9 @@ def monitor_intake(context: TaskContext) -> Outcome:
     from carebook.tasks.monitoring import TAKEN
     from carebook.tasks.monitoring import watch_intake as watch
 
+    stow_arm(context.home)
     outcome, _ = watch(context.home, place(context, "table"), timeout=INTAKE_WATCH,
-                       seed=context.home.seed)
+                       seed=context.home.seed, navigator=context.navigator)
     symbol = "intake_detected" if outcome.symbol == TAKEN else "intake_not_detected"
     return Outcome(symbol, outcome.reason, outcome.detail)
 
@@ -284,6 +426,7 @@ def monitor_intake(context: TaskContext) -> Outcome:
 def monitor(context: TaskContext, where: str) -> Outcome:
     """Monitor: drive back to the parking position and watch the home again."""
     home = context.home
+    stow_arm(home)
     target = place(context, where)
     if target == "charging_station":
         goal = home.layout.charging_station
@@ -298,16 +441,10 @@ def monitor(context: TaskContext, where: str) -> Outcome:
 
 @task("reset_task", timeout=120.0, outcomes=("task_reinitialised", "task_not_reinitialised"))
 def reset_task(context: TaskContext) -> Outcome:
-    """SysRes: read the diagnostics — stop the base, the arm to its ready posture — and
+    """SysRes: read the diagnostics — stop the base, the arm to its driving posture — and
     re-initialise if the robot is free to move; otherwise give the task up."""
-    from carebook.skills.manipulation.arm_control import ArmController
-    from carebook.skills.manipulation.reaches import READY
-
     home = context.home
-    home.robot.stop()
-    if home.robot.held is None:
-        home.robot.set_joint_positions(ArmController(home).arm.named(READY), teleport=False)
-        context.wait(1.0)
+    stow_arm(home)
     ignore = tuple(b for n, b in home.bodies.items() if n.startswith("floor"))
     if home.robot.in_collision(margin=0.0, ignore=ignore):
         return Outcome("task_not_reinitialised", "the robot is in contact with the home")

@@ -120,12 +120,16 @@ class IntakeWatcher:
         self.last_frame: RgbdFrame | None = None
 
     # -- the loop ----------------------------------------------------------------------------
-    def start(self) -> dict[str, Detection]:
-        """Point the head at the surface, detect the objects and start the monitor."""
+    def start(self, aim: np.ndarray | None = None) -> dict[str, Detection]:
+        """Point the head at the surface (or at the world point ``aim``: where an object
+        is expected on a surface longer than the camera sees from close by), detect the
+        objects and start the monitor."""
         robot = self.home.robot
         clear_view(robot)
-        centre = self.workspace.outline.mean(axis=0)
-        look_at(robot, np.r_[centre, self.workspace.z0 + self.options.look_height])
+        if aim is None:
+            centre = self.workspace.outline.mean(axis=0)
+            aim = np.r_[centre, self.workspace.z0 + self.options.look_height]
+        look_at(robot, np.asarray(aim, dtype=float))
         frame = self._capture()
         exclude = self._exclude(frame, None)
         self.monitor.start(frame, exclude)
