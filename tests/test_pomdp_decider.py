@@ -158,7 +158,7 @@ def test_script_baseline_runs_the_nominal_path(model):
     smooth = [r for r in results if len(r.calls) == 15]
     assert smooth, "no seed without a failure"
     assert [c.split("(")[0] for c in smooth[0].calls][:4] == [
-        "look_for_person", "search_and_approach_person", "remind_medication", "fetch_pill_box"]
+        "look_for_person", "approach_person", "remind_medication", "fetch_pill_box"]
     assert all(r.verdict.belief in (0.0, 1.0) for r in results)  # a flag, not a belief
 
 

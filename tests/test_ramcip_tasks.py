@@ -92,3 +92,18 @@ def test_act1_approaches_the_person_it_found(home):
     assert out.symbol == "person_is_approached"
     assert out.detail["distance"] <= 2.0
     assert home.layout.room_at(*home.robot.base_pose()[:2]) == home.person.room
+
+
+def test_stowing_after_the_watch_leaves_the_box_on_the_table(home):
+    """Perception swings the arm behind the head (turntable ~2.9 rad); stowing turns it
+    back on a ramp -- commanded at once, the arm whipped round and swept the box off."""
+    from carebook.skills.perception.camera import clear_view, look_at
+
+    home.place_object(PILL_BOX, at=(4.89, 1.56), on="kitchen_table")
+    home.robot.set_base_pose(4.0, 1.6, 0.0)  # the watch pose west of the table
+    clear_view(home.robot)
+    look_at(home.robot, np.array([5.0, 1.6, 1.0]))
+    before = home.object_position(PILL_BOX)
+    stow_arm(home)
+    assert np.allclose(home.object_position(PILL_BOX), before, atol=0.01)
+    assert reach_of_footprint(home) < home.robot.footprint_radius + 0.1

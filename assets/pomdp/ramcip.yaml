@@ -3,8 +3,10 @@
 # Every probability and reward says where it comes from:
 #   * "seed §6 / Table 3: k of 84" — the error counts of the 84 evaluated runs;
 #   * "carebook ..." — a figure of this repository (a behaviour profile, a benchmark);
-#   * "to calibrate from carebook bench manipulation|perception" — a skill success rate
-#     whose benchmark does not exist yet: the value is a placeholder until it does;
+#   * "carebook bench manipulation|perception ...: k of n" — a skill success rate measured
+#     by that command, as (k+1)/(n+2) (Laplace's rule: a run of successes is not a 1.0);
+#   * "to calibrate from carebook bench ..." — a rate still to be taken from that
+#     benchmark (or one it does not measure yet, person detection): a placeholder;
 #   * "ours" — a modelling choice the seed leaves open, with the reason.
 #
 # The state is (stage, medication, fault).  A stage is one row of Table 1 (the state at
@@ -96,7 +98,7 @@ actions:
     moves: {L2: H3}
     w1: "Robot detected the pill box and inferred a grasp pose"
     w2: "Robot failed to detect the pill box or has not found a graspable pose"
-    success: {value: 0.90, source: "to calibrate from carebook bench perception (pill-box detection)"}
+    success: {value: 0.955, source: "carebook bench perception --scenes 20 --sequences 0 --seed 0: the pill box found in 20 of 20 noisy RGB-D scenes; (k+1)/(n+2) = 21/22 keeps room for a miss"}
     fault: {value: 0.005, source: "ours: a perception node crash"}
     report_success: {value: 0.98, source: "ours"}
     false_success: {value: 0.024, source: "seed §6 / Table 3: 2 of 84 runs inferred a wrong pose of a correctly detected pill box (planning)"}

@@ -43,7 +43,8 @@ PILL_BOX = "pill_box"
 PLACES = {"shelf": "high_shelf", "table": "kitchen_table", "parking": "charging_station"}
 INTAKE_WATCH = 150.0  # [s] simulated time the robot watches for the intake (Perc3)
 STOWED = 0.05  # [rad] every arm joint this close to zero: the arm is stowed already
-STOW_TIME = 4.0  # [s] simulated time the arm gets to reach its driving posture
+STOW_TIME = 4.0  # [s] simulated time the arm gets to settle in its driving posture
+STOW_RATE = 0.8  # [rad/s] the fastest joint's speed on the way to the driving posture
 APPROACH_DEADLINE = 300.0  # [s] simulated time to reach the person before speaking anyway
 APPROACH_LEG = 40.0  # [s] one leg of the approach before it aims at the person again
 MOVED = 0.3  # [m] the person moved this far during a leg: aim again
@@ -113,11 +114,19 @@ def stow_arm(home) -> None:
     now = robot.joint_positions(tuple(names))
     if max(abs(q) for q in now.values()) < STOWED:
         return
-    robot.set_joint_positions(dict.fromkeys(names, 0.0), teleport=False)
-    for _ in range(int(STOW_TIME / dt)):
+    # a ramp of targets at STOW_RATE: a 3 rad turn of the turntable commanded at once
+    # (after perception swung the arm behind the head) whips the arm round at the
+    # motors' limits, and its links swing out over the table
+    start = np.array([now[n] for n in names])
+    steps = max(1, int(float(np.abs(start).max()) / STOW_RATE / dt))
+    for k in range(1, steps + 1):
+        q = start * (1.0 - k / steps)
+        robot.set_joint_positions(dict(zip(names, q.tolist(), strict=True)), teleport=False)
         home.step()
+    for _ in range(int(STOW_TIME / dt)):
         if max(abs(q) for q in robot.joint_positions(tuple(names)).values()) < STOWED:
             break
+        home.step()
 
 
 def grasp_parking(navigator, surface: str) -> list:
