@@ -30,6 +30,7 @@ from carebook.trials.faults import FaultKind, FaultModel
 DURATIONS = {
     ("look_for_person", ""): 40.0,
     ("search_and_approach_person", ""): 20.0,
+    ("approach_person", ""): 20.0,  # Act1 on the robot: the person Perc1 found
     ("remind_medication", "medication_reminder"): 15.0,
     ("fetch_pill_box", "navigate"): 30.0,
     ("fetch_pill_box", "detect"): 5.0,
@@ -169,7 +170,7 @@ class RamcipWorld:
         if task == "look_for_person":
             self.person_found = True
             return 1, "found the person"
-        if task == "search_and_approach_person":
+        if task in ("search_and_approach_person", "approach_person"):
             if not self.person_found:
                 return 2, "the person was not found yet"
             self.robot_at = "person"
