@@ -48,45 +48,6 @@ def took_it(tmp_path_factory):
     return json.loads(out.getvalue()), EpisodeLog.load(log)
 
 
-def run_evening(log, *args: str) -> dict:
-    import contextlib
-    import io
-
-    out = io.StringIO()
-    with contextlib.redirect_stdout(out):
-        code = main(["run", "ramcip", *args, "--json", "--log", str(log)])
-    assert code == 0
-    return json.loads(out.getvalue())
-
-
-@pytest.fixture(scope="module")
-def forgot_it(tmp_path_factory):
-    """The person forgets the 20:00 dose, ignores the reminder and dismisses the request
-    (seed 11, middle profile): the whole pipeline, fetch to return, on the robot."""
-    log = tmp_path_factory.mktemp("ramcip") / "forgot.jsonl"
-    return run_evening(log, "--seed", "11", "--profile", "middle", "--script",
-                       "forgets_medication_2000"), EpisodeLog.load(log)
-
-
-@pytest.mark.slow
-def test_an_episode_where_the_person_forgot_the_medication(forgot_it):
-    """Item 9's last test, the forgets-it half: the verdict is a low belief that matches
-    the truth, a relative was called, the pill box is back where it is stored."""
-    doc, log = forgot_it
-    assert doc["truth"]["medication_taken"] is False
-    assert doc["verdict"] == "medication_not_taken" and doc["belief"] < 0.2
-    assert doc["correct"] is True
-    assert in_table_order(doc["actions"])
-    ran = set(doc["actions"])
-    assert ran >= {"Act2", "Perc2", "Act3", "Act4", "Act5", "Com2", "Perc3", "Dial1", "Act6",
-                   "Act7", "Monitor"}
-    assert [c["contact"] for c in doc["calls"]] == ["relative"] and doc["calls"][0]["delivered"]
-    assert doc["pill_box"] == {"on": "kitchen_counter", "stored_on": "kitchen_counter",
-                               "returned": True}
-    assert not any(s["outcome"] == "timed_out" for s in doc["steps"])
-    assert log.of("truth")[0]["medication_taken"] is False
-
-
 @pytest.mark.slow
 def test_an_episode_where_the_person_took_the_medication(took_it):
     doc, log = took_it

@@ -50,6 +50,7 @@ APPROACH_LEG = 40.0  # [s] one leg of the approach before it aims at the person 
 MOVED = 0.3  # [m] the person moved this far during a leg: aim again
 GRASP_RING_SLACK = 0.1  # [m] beyond the arm's working reach, for the docking to close
 RESTING_HEIGHT = 0.06  # [m] box centre above the surface top at most (it is 5 cm tall)
+UNDOCK = 0.25  # [m] the base backs away from the surface after a grasp or a release
 APPROACHED = 2.0  # [m] Act1 has approached: the parking ring in front of a person is 1.3-1.7 m
 
 
@@ -163,6 +164,31 @@ def _resting_on(home, surface: str) -> bool:
     z = home.object_position(PILL_BOX)[2]
     return (home.semantic_map.where_is(PILL_BOX).parent == surface
             and abs(z - height) < RESTING_HEIGHT)
+
+
+def undock(home, distance: float = UNDOCK) -> float:
+    """Back straight away from the surface the base docked at, up to ``distance`` [m],
+    stopping short of any contact; returns how far it went.
+
+    Docking leaves the base ~2 cm from the furniture: the navigation's footprint
+    (base and arm) starts in contact there, every velocity is unsafe, and the next
+    navigation never leaves (seen on the table's north side, holding the box)."""
+    from carebook.tasks.handling import DOCK_SPEED
+
+    robot, dt = home.robot, home.options.dt
+    robot.stop()
+    ignore = tuple(b for n, b in home.bodies.items() if n.startswith("floor"))
+    gone = 0.0
+    while gone < distance:
+        x, y, yaw = robot.base_pose()
+        step = min(DOCK_SPEED * dt, distance - gone)
+        robot.set_base_pose(x - step * np.cos(yaw), y - step * np.sin(yaw), yaw)
+        if robot.in_collision(margin=0.02, ignore=(*ignore, home.bodies[PILL_BOX])):
+            robot.set_base_pose(x, y, yaw)
+            break
+        gone += step
+        home.step()
+    return gone
 
 
 def _holding(context: TaskContext) -> bool:
@@ -340,6 +366,7 @@ def _pick(context: TaskContext, step: str, tag: str) -> Outcome:
         detail = {"surface": surface, "strategy": result.strategy,
                   "lifted_m": round(float(result.lifted), 3)}
         stow_arm(home)  # the box to the chest, or the empty arm back over the base
+        undock(home)
         if result.success:
             return Outcome("pill_box_grasped", f"holds the pill box from the {surface}", detail)
         return Outcome("pill_box_not_grasped", f"the grasp from the {surface} failed: "
@@ -372,6 +399,7 @@ def _put(context: TaskContext, step: str, surface: str, tag: str) -> Outcome:
         result = release_on_surface(ArmController(home), PILL_BOX, surface_of(home, surface),
                                     spot)
         stow_arm(home)
+        undock(home)
         off = float(np.hypot(*(np.asarray(result.rest[:2]) - result.spot)))
         detail = {"surface": surface, "spot": [round(float(v), 3) for v in result.spot],
                   "off_spot_m": round(off, 3)}
