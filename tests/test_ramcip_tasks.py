@@ -15,9 +15,9 @@ from carebook.skills.manipulation.reaches import READY
 from carebook.skills.navigation.home_geometry import robot_footprint
 from carebook.skills.navigation.navigate import Navigator
 from carebook.tasks import TaskCall
+from carebook.tasks.docking import GRASP_RING_SLACK, PILL_BOX, grasp_parking, stow_arm
 from carebook.tasks.handling import REACH
 from carebook.tasks.monitoring import monitoring_pose, monitoring_poses
-from carebook.tasks.ramcip import GRASP_RING_SLACK, PILL_BOX, grasp_parking, stow_arm
 from carebook.tasks.registry import TaskContext, run_task
 
 
@@ -108,16 +108,3 @@ def test_stowing_after_the_watch_leaves_the_box_on_the_table(home):
     assert np.allclose(home.object_position(PILL_BOX), before, atol=0.01)
     assert reach_of_footprint(home) < home.robot.footprint_radius + 0.1
 
-
-def test_the_base_backs_away_from_the_table_after_docking(home):
-    from carebook.tasks.ramcip import UNDOCK, dock, undock
-
-    home.robot.set_base_pose(4.7, 2.6, -np.pi / 2)  # north of the table, facing it
-    dock(home, np.array([4.7, 1.6]))  # creeps up to the table's edge
-    x0, y0, _ = home.robot.base_pose()
-    assert y0 < 2.4
-    assert undock(home) == pytest.approx(UNDOCK)
-    x1, y1, _ = home.robot.base_pose()
-    assert y1 - y0 == pytest.approx(UNDOCK, abs=1e-6) and x1 == pytest.approx(x0, abs=1e-6)
-    home.robot.set_base_pose(0.6, 0.6, 0.0)  # facing east: backing runs into the west wall
-    assert undock(home, 2.0) < 2.0

@@ -36,21 +36,15 @@ from carebook.tasks.communication import (
 )
 from carebook.tasks.communication import message as message_of
 from carebook.tasks.contract import Outcome
+from carebook.tasks.docking import PILL_BOX, dock, grasp_parking, resting_on, stow_arm
 from carebook.tasks.people import look_around, lookout, room_order
 from carebook.tasks.registry import TaskContext, task
 
-PILL_BOX = "pill_box"
 PLACES = {"shelf": "high_shelf", "table": "kitchen_table", "parking": "charging_station"}
 INTAKE_WATCH = 150.0  # [s] simulated time the robot watches for the intake (Perc3)
-STOWED = 0.05  # [rad] every arm joint this close to zero: the arm is stowed already
-STOW_TIME = 4.0  # [s] simulated time the arm gets to settle in its driving posture
-STOW_RATE = 0.8  # [rad/s] the fastest joint's speed on the way to the driving posture
 APPROACH_DEADLINE = 300.0  # [s] simulated time to reach the person before speaking anyway
 APPROACH_LEG = 40.0  # [s] one leg of the approach before it aims at the person again
 MOVED = 0.3  # [m] the person moved this far during a leg: aim again
-GRASP_RING_SLACK = 0.1  # [m] beyond the arm's working reach, for the docking to close
-RESTING_HEIGHT = 0.06  # [m] box centre above the surface top at most (it is 5 cm tall)
-UNDOCK = 0.25  # [m] the base backs away from the surface after a grasp or a release
 APPROACHED = 2.0  # [m] Act1 has approached: the parking ring in front of a person is 1.3-1.7 m
 
 
@@ -64,131 +58,6 @@ def _parked(outcomes: list, w1: str, w2: str, what: str) -> Outcome:
     if last.succeeded:
         return Outcome(w1, f"parked {what}", {"navigation": last.reason})
     return Outcome(w2, f"could not park {what}: {last.reason}", {"navigation": last.reason})
-
-
-def dock(home, target: np.ndarray) -> float:
-    """Creep straight at ``target`` (x, y) until the arm's working reach, as
-    :func:`carebook.tasks.handling.close_in` does, but give up once a step no longer
-    brings the base closer (something holds it back); returns the distance left [m]."""
-    from carebook.tasks.handling import DOCK_SPEED, REACH
-
-    robot, dt = home.robot, home.options.dt
-    robot.stop()
-    x, y, _ = robot.base_pose()
-    robot.set_base_pose(x, y, float(np.arctan2(target[1] - y, target[0] - x)))
-    ignore = tuple(b for n, b in home.bodies.items() if n.startswith("floor"))
-    left = float("inf")
-    for _ in range(int(2.0 / (DOCK_SPEED * dt))):  # 2 m at most
-        x, y, yaw = robot.base_pose()
-        now = float(np.hypot(target[0] - x, target[1] - y)) - REACH
-        if now <= 0.0 or now > left - 0.25 * DOCK_SPEED * dt:
-            return max(now, 0.0)
-        left = now
-        step = min(DOCK_SPEED * dt, left)
-        robot.set_base_pose(x + step * np.cos(yaw), y + step * np.sin(yaw), yaw)
-        if robot.in_collision(margin=0.02, ignore=(*ignore, home.bodies[PILL_BOX])):
-            robot.set_base_pose(x, y, yaw)
-            return left
-        home.step()
-    return left
-
-
-def stow_arm(home) -> None:
-    """The arm in its driving posture before the base moves: the held box close to the
-    chest (:data:`~carebook.tasks.handling.TUCK`), an empty arm upright over the base
-    (all arm joints at zero, the posture the robot starts in).
-
-    The navigation's footprint is the base *and* the arm (§4.1.2's DWA checks the
-    whole polygon): an arm left reaching over the table after a release makes every
-    velocity unsafe there, and the robot never leaves."""
-    from carebook.skills.manipulation.arm_control import ArmController
-    from carebook.skills.manipulation.kinematics import HandPose
-    from carebook.tasks.handling import TUCK
-
-    robot, dt = home.robot, home.options.dt
-    robot.stop()
-    ctl = ArmController(home)
-    if robot.held is not None:
-        ctl.move_to(HandPose(TUCK, ctl.commanded_pose().rotation))
-        return
-    names = [n for n in ctl.arm.joint_names if n != "elevation_joint"]
-    now = robot.joint_positions(tuple(names))
-    if max(abs(q) for q in now.values()) < STOWED:
-        return
-    # a ramp of targets at STOW_RATE: a 3 rad turn of the turntable commanded at once
-    # (after perception swung the arm behind the head) whips the arm round at the
-    # motors' limits, and its links swing out over the table
-    start = np.array([now[n] for n in names])
-    steps = max(1, int(float(np.abs(start).max()) / STOW_RATE / dt))
-    for k in range(1, steps + 1):
-        q = start * (1.0 - k / steps)
-        robot.set_joint_positions(dict(zip(names, q.tolist(), strict=True)), teleport=False)
-        home.step()
-    for _ in range(int(STOW_TIME / dt)):
-        if max(abs(q) for q in robot.joint_positions(tuple(names)).values()) < STOWED:
-            break
-        home.step()
-
-
-def grasp_parking(navigator, surface: str) -> list:
-    """§4.1.1's two-step grasp parking with the grasp ring drawn at this arm's working
-    reach (:data:`~carebook.tasks.handling.REACH` + :data:`GRASP_RING_SLACK`) instead of
-    the detector's 1 m, falling back to the 1 m ring when no pose fits that close.
-
-    The closest pose of the 1 m ring can face the box across the table's width; the
-    docking then stops at the edge, too far for the grasp ("no initial grasp state is
-    reachable").  On the tighter ring only the sides near the box remain."""
-    from dataclasses import replace
-
-    from carebook.tasks.handling import REACH
-
-    saved = navigator.options
-    navigator.options = replace(saved, parking=replace(saved.parking,
-                                                       arm_reach=REACH + GRASP_RING_SLACK))
-    try:
-        outcomes = navigator.approach_for_grasp(surface, PILL_BOX)
-    finally:
-        navigator.options = saved
-    if outcomes[-1].succeeded:
-        return outcomes
-    return navigator.approach_for_grasp(surface, PILL_BOX)
-
-
-def _resting_on(home, surface: str) -> bool:
-    """The box lies free (not in the robot's hand, nor the person's) on ``surface``, flat."""
-    from carebook.skills.manipulation.grasp_states import surface_of
-
-    if home.robot.held is not None or home.person.holding == PILL_BOX:
-        return False
-    height = surface_of(home, surface).height
-    z = home.object_position(PILL_BOX)[2]
-    return (home.semantic_map.where_is(PILL_BOX).parent == surface
-            and abs(z - height) < RESTING_HEIGHT)
-
-
-def undock(home, distance: float = UNDOCK) -> float:
-    """Back straight away from the surface the base docked at, up to ``distance`` [m],
-    stopping short of any contact; returns how far it went.
-
-    Docking leaves the base ~2 cm from the furniture: the navigation's footprint
-    (base and arm) starts in contact there, every velocity is unsafe, and the next
-    navigation never leaves (seen on the table's north side, holding the box)."""
-    from carebook.tasks.handling import DOCK_SPEED
-
-    robot, dt = home.robot, home.options.dt
-    robot.stop()
-    ignore = tuple(b for n, b in home.bodies.items() if n.startswith("floor"))
-    gone = 0.0
-    while gone < distance:
-        x, y, yaw = robot.base_pose()
-        step = min(DOCK_SPEED * dt, distance - gone)
-        robot.set_base_pose(x - step * np.cos(yaw), y - step * np.sin(yaw), yaw)
-        if robot.in_collision(margin=0.02, ignore=(*ignore, home.bodies[PILL_BOX])):
-            robot.set_base_pose(x, y, yaw)
-            break
-        gone += step
-        home.step()
-    return gone
 
 
 def _holding(context: TaskContext) -> bool:
@@ -366,7 +235,6 @@ def _pick(context: TaskContext, step: str, tag: str) -> Outcome:
         detail = {"surface": surface, "strategy": result.strategy,
                   "lifted_m": round(float(result.lifted), 3)}
         stow_arm(home)  # the box to the chest, or the empty arm back over the base
-        undock(home)
         if result.success:
             return Outcome("pill_box_grasped", f"holds the pill box from the {surface}", detail)
         return Outcome("pill_box_not_grasped", f"the grasp from the {surface} failed: "
@@ -382,7 +250,7 @@ def _put(context: TaskContext, step: str, surface: str, tag: str) -> Outcome:
 
     home = context.home
     if not _holding(context):
-        if step == "release" and _resting_on(home, surface):  # a retry after an off-spot
+        if step == "release" and resting_on(home, surface):  # a retry after an off-spot
             return Outcome("pill_box_released", f"the pill box is on the {surface} already")
         fail = f"not_parked_at_{tag}" if step == "navigate" else "pill_box_not_released"
         return Outcome(fail, "the robot is not holding the pill box")
@@ -399,13 +267,12 @@ def _put(context: TaskContext, step: str, surface: str, tag: str) -> Outcome:
         result = release_on_surface(ArmController(home), PILL_BOX, surface_of(home, surface),
                                     spot)
         stow_arm(home)
-        undock(home)
         off = float(np.hypot(*(np.asarray(result.rest[:2]) - result.spot)))
         detail = {"surface": surface, "spot": [round(float(v), 3) for v in result.spot],
                   "off_spot_m": round(off, 3)}
         if result.success:
             return Outcome("pill_box_released", f"the pill box is on the {surface}", detail)
-        if _resting_on(home, surface):  # let go, it slid: still on the surface, upright
+        if resting_on(home, surface):  # let go, it slid: still on the surface, upright
             return Outcome("pill_box_released", f"the pill box is on the {surface}, "
                            f"{off * 100:.0f} cm from the spot aimed at", detail)
         return Outcome("pill_box_not_released", f"the release on the {surface} failed: "
@@ -435,7 +302,7 @@ def return_pill_box(context: TaskContext, step: str, where: str) -> Outcome:
         return _pick(context, "grasp", "table")
     if step == "release":
         storage = place(context, where)
-        if not _holding(context) and _resting_on(context.home, storage):
+        if not _holding(context) and resting_on(context.home, storage):
             return _put(context, "release", storage, "storage")  # back already: say so
         parked = _put(context, "navigate", storage, "storage")
         if parked.symbol != "parked_at_storage":
