@@ -48,6 +48,7 @@ def took_it(tmp_path_factory):
     return json.loads(out.getvalue()), EpisodeLog.load(log)
 
 
+@pytest.mark.slow
 def test_an_episode_where_the_person_took_the_medication(took_it):
     doc, log = took_it
     assert doc["truth"]["medication_taken"] is True
