@@ -94,8 +94,6 @@ def test_empty_plan_round_trip(medication):
     ("ff: found plan as follows\n  0||0 --- FLY_AWAY --- SON: 1||-1", "not an action"),
     ("ff: found plan as follows\n  0||0 --- NOTIFY MEDICINE_ROBOT_MSG --- SON: 1||0",
      "is not a step"),
-    ("ff: found plan as follows\n  0||0 --- CHECK_SENSOR_ON MEDICINESS --- SON: 1||-1",
-     "needs TRUESON"),
     ("ff: found plan as follows\n  0||0 --- NOTIFY MEDICINE_ROBOT_MSG --- SON: 3||-1",
      "must be in layer 1"),
     ("ff: found plan as follows\n  0||0 --- NOTIFY --- SONS 1||-1", "cannot read"),
@@ -104,6 +102,19 @@ def test_bad_plan_text_is_a_located_error(medication, text, message):
     domain, problem = medication
     with pytest.raises(PlanFormatError, match=message):
         read_cff(text, ground(domain, problem), "plan.cff")
+
+
+def test_a_sensing_step_with_one_son_goes_on_to_it_on_both_branches(medication):
+    """Contingent-FF prints a sensing action whose outcome its belief already knows with
+    a single ``SON`` (seen on the doors benchmark)."""
+    domain, problem = medication
+    text = ("ff: found plan as follows\n"
+            "  0||0 --- CHECK_SENSOR_ON MEDICINESS --- SON: 1||0\n"
+            "  1||0 --- NOTIFY MEDICINE_ROBOT_MSG --- SON: 2||-1\n")
+    graph = read_cff(text, ground(domain, problem))
+    root = graph.nodes[graph.root]
+    assert root.is_sensing and root.true == root.false
+    assert graph.nodes[root.true].action == "notify medicine_robot_msg"
 
 
 def test_unsolved_graph_cannot_be_written():

@@ -8,6 +8,7 @@ validating and tabulating of whatever the other planner prints.
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 
@@ -95,6 +96,20 @@ def test_a_stand_in_planner_runs_as_a_whole_process_and_is_validated(tmp_path):
     assert runs["carebook"].nodes == runs["contingent-ff"].nodes
 
 
+def test_no_plan_beside_a_valid_plan_is_called_wrong(tmp_path):
+    """Contingent-FF -h 1 says "initial state failed! problem proved unsolvable!" on
+    wumpus 3, which carebook solves with a plan that validates."""
+    script = tmp_path / "gloomy-cff"
+    script.write_text(f"#!{sys.executable}\nprint('problem proved unsolvable!')\n",
+                      encoding="utf-8")
+    script.chmod(0o755)
+    runs = versus_cff.side_by_side(CLASSICS["wumpus"], 2, str(script), cap=60,
+                                   configurations=("",))
+    assert runs["carebook"].solved
+    assert runs["contingent-ff"].status == "wrongly unsolvable"
+    assert "carebook's plan is valid" in runs["contingent-ff"].note
+
+
 def test_a_planner_that_computes_past_the_cpu_cap_is_stopped_as_a_timeout(tmp_path):
     script = tmp_path / "busy-cff"
     script.write_text(f"#!{sys.executable}\nwhile True:\n    pass\n", encoding="utf-8")
@@ -102,7 +117,8 @@ def test_a_planner_that_computes_past_the_cpu_cap_is_stopped_as_a_timeout(tmp_pa
     runs = versus_cff.side_by_side(CLASSICS["btcs"], 1, str(script), cap=1,
                                    configurations=("",))
     assert runs["contingent-ff"].status == "timeout"
-    assert "CPU cap" in runs["contingent-ff"].note
+    # the CPU cap, or on a loaded machine the wall cap behind it -- said which
+    assert re.search(r"stopped at the \d+ s (CPU cap|wall cap, after)", runs["contingent-ff"].note)
     assert runs["carebook"].solved  # well within a second of CPU
 
 

@@ -15,6 +15,10 @@ Issue 14: find-person-complete (moves between any two rooms, N (N-1) ground move
 40 ≤ 1 s and 80 ≤ 5 s, in process and whole process.  Each row also gives the
 heuristic's calls (beliefs evaluated, not cache hits) and microseconds per call.
 
+``--family classics`` (or one of its names) runs the classic contingent benchmarks of
+:mod:`carebook.planner.classics`; ``--against-cff PATH`` runs them (or any family)
+beside Contingent-FF, both as whole processes (:mod:`carebook.bench.versus_cff`).
+
 Where the time goes
 -------------------
 {profile_note}

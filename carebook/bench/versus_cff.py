@@ -47,7 +47,8 @@ class Run:
     """One planner on one instance: its status, wall seconds (median) and plan size."""
 
     planner: str
-    status: str  # solved | timeout | unsolvable | failed | invalid | not installed | skipped
+    status: str  # solved | timeout | (wrongly) unsolvable | failed | invalid | skipped |
+    #              not installed
     seconds: float | None = None  # [s] CPU time of the process (median of the repeats)
     wall_seconds: float | None = None  # [s] its wall time
     nodes: int | None = None
@@ -81,6 +82,7 @@ class Timing:
 
     cpu: float
     wall: float
+    stopped_by: str = ""  # "" (it finished), "CPU cap" or "wall cap"
 
 
 def _cpu_cap(cap: float) -> Callable[[], None]:
@@ -105,10 +107,12 @@ def _timed(argv: list[str], cap: float) -> tuple[Timing, subprocess.CompletedPro
         child = subprocess.run(argv, capture_output=True, text=True, errors="replace",
                                timeout=WALL_FACTOR * cap + 5, preexec_fn=_cpu_cap(cap))
     except subprocess.TimeoutExpired:  # run() has killed and reaped it
-        child = None
+        return Timing(_children_cpu() - before, time.perf_counter() - started,
+                      "wall cap"), None
     timing = Timing(_children_cpu() - before, time.perf_counter() - started)
-    if child is not None and child.returncode in (-signal.SIGXCPU, -signal.SIGKILL):
-        child = None
+    if child.returncode in (-signal.SIGXCPU, -signal.SIGKILL):
+        timing.stopped_by = "CPU cap"
+        return timing, None
     return timing, child
 
 
@@ -127,8 +131,9 @@ def judge(planner: str, timing: Timing | float, child: subprocess.CompletedProce
         timing = Timing(timing, timing)
     seconds, wall = timing.cpu, round(timing.wall, 3)
     if child is None:
-        return Run(planner, "timeout", wall_seconds=wall,
-                   note=f"stopped at the {cap:g} s CPU cap")
+        cap_text = (f"the {cap:g} s CPU cap" if timing.stopped_by != "wall cap" else
+                    f"the {WALL_FACTOR * cap + 5:g} s wall cap, after {seconds:.1f} s of CPU")
+        return Run(planner, "timeout", wall_seconds=wall, note=f"stopped at {cap_text}")
     out = child.stdout or ""
     if HEADER not in out.lower():
         said = [line.strip() for text in (child.stdout, child.stderr) if text
@@ -206,6 +211,11 @@ def side_by_side(family: Family, size: int, cff: str | None, cap: float,
         if run.solved and times[planner]:
             run.seconds = round(statistics.median(t.cpu for t in times[planner]), 3)
             run.wall_seconds = round(statistics.median(t.wall for t in times[planner]), 3)
+    proof = next((p for p, r in runs.items() if r.solved), None)
+    for run in runs.values():  # "no plan" next to a plan that validates is a wrong claim
+        if run.status == "unsolvable" and proof is not None:
+            run.status = "wrongly unsolvable"
+            run.note = f"says no plan, but {proof}'s plan is valid; {run.note}".rstrip("; ")
     return {p: runs[p] for p in planners}
 
 

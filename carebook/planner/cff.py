@@ -109,6 +109,8 @@ def read_cff(text: str, task: GroundTask, file: str = "<string>") -> PlanGraph:
 
     Action names are matched case-insensitively to the grounded actions; a ``TRUESON``/
     ``FALSESON`` step must be a sensing action, and its node observes that action's fact.
+    A sensing action with one ``SON`` -- Contingent-FF prints it so where the outcome is
+    already known in the belief -- becomes a node whose two branches both go on to it.
     Steps with equal action and equal sons become one node.
 
     Raises
@@ -137,10 +139,9 @@ def read_cff(text: str, task: GroundTask, file: str = "<string>") -> PlanGraph:
         if action is None:
             raise PlanFormatError(f"'{name}' is not an action of the task", file, number)
         if match[4] is not None:
-            if action.is_sensing:
-                raise PlanFormatError(f"sensing action '{name}' needs TRUESON and FALSESON",
-                                      file, number)
             sons = ((int(match[4]), int(match[5])),)
+            if action.is_sensing:  # Contingent-FF's sensing step whose outcome is known
+                sons *= 2  # in its belief: both branches go on to its one son
         else:
             if not action.is_sensing:
                 raise PlanFormatError(f"'{name}' senses nothing but has TRUESON/FALSESON",
