@@ -58,6 +58,8 @@ def test_a_plan_that_fails_in_some_world_is_invalid_not_solved():
 @pytest.mark.parametrize(("child", "status"), [
     (None, "timeout"),
     (finished("ff: goal can be simplified to FALSE. No plan will solve it\n"), "unsolvable"),
+    (finished("No plan found in time (240.04 s): gave up: time limit of 240 s reached.\n",
+              code=1), "timeout"),
     (finished("d.pddl: syntax error in line 3, ':CONTINGENT':\n"), "failed"),
     (finished("ff: found plan as follows\n  0||0 --- FLY TO_MARS --- SON: 1||-1\n"), "invalid"),
 ])

@@ -140,10 +140,11 @@ def judge(planner: str, timing: Timing | float, child: subprocess.CompletedProce
                 for line in text.splitlines() if line.strip()]
         last = said[-1] if said else f"exit status {child.returncode}, no output"
         lowered = (out + (child.stderr or "")).lower()
-        if "unsolvable" in lowered or "no plan" in lowered:
-            return Run(planner, "unsolvable", round(seconds, 3), wall, note=last)
+        # carebook says "No plan found in time (...): gave up: time limit ...": a timeout
         if "time limit" in lowered or "timeout" in lowered or "gave up" in lowered:
             return Run(planner, "timeout", round(seconds, 3), wall, note=last)
+        if "unsolvable" in lowered or "no plan" in lowered:
+            return Run(planner, "unsolvable", round(seconds, 3), wall, note=last)
         return Run(planner, "failed", round(seconds, 3), wall, note=last)
     domain = parse_domain(domain_text, "<domain>")
     problem = parse_problem(problem_text, "<problem>", domain=domain)
