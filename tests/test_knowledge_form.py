@@ -207,7 +207,7 @@ def test_answers_that_clash_are_an_error_of_the_question_not_a_crash():
     assert form.submit() is None and form.result is None
     assert "already adds this step elsewhere" in form.errors["instructions"]
     assert "already adds this step" in form._messages["instructions"].value
-    assert "instructions" in form._status.value
+    assert "Anything else?" in form._status.value  # the question as the caregiver reads it
     form.fill(instructions=[])
     assert form.submit() is not None and form.errors == {}
 
@@ -230,3 +230,30 @@ def test_revert_clears_errors_and_shows_the_reverted_answers(store):
     assert form._widgets["not_taken"].value == "nothing"
     assert form._messages["find_bottle"].value == ""
     assert form.submit() is not None and form.version.number == 3
+
+
+def test_errors_name_the_question_by_its_text_and_point_at_the_word_not_understood():
+    form = QuestionnaireForm("medication")
+    asked = form.questionnaire.question("find_bottle").text
+    message = form.fill(find_bottle="perhaps")["find_bottle"]
+    assert message.startswith(f'the question "{asked}": "perhaps": answer yes or no')
+    assert "'find_bottle'" not in message
+    typo = form.fill(find_bottle="yes", instructions=[
+        "If the person cannot find the glases, show the glasses"])["instructions"]
+    assert typo.startswith('the question "Anything else? Write one instruction per line.", '
+                           "sentence 1:")
+    assert 'does not understand "glases"' in typo and "(at 'the')" not in typo
+
+
+def test_a_failed_submit_clears_the_plan_shown_before():
+    form = QuestionnaireForm("medication")
+    form.widget  # noqa: B018 -- the output area under Submit
+    form.fill(find_bottle="yes")
+    first = form.submit()
+    assert first is not None and form.shown is first
+    form.fill(not_taken="show my video")  # needs a video the caregiver has not recorded
+    assert form.submit() is None and form.shown is None
+    assert "Nothing was saved" in form._status.value
+    form.fill(video_recorded="yes")
+    again = form.submit()
+    assert again is not None and form.shown is again

@@ -165,10 +165,16 @@ def test_every_picture_fits_the_output_width(executed) -> None:
             "application/vnd.jupyter.widget-state+json", {}).get("state", {})
         for model in state.values():  # the plan walk's picture is an ipywidgets Image
             for buffer in model.get("buffers", []):
-                if model["model_name"] == "ImageModel" and buffer["path"] == ["value"]:
-                    width = _png_width(base64.b64decode(buffer["data"]))
-                    if width > OUTPUT_WIDTH:
-                        too_wide.append(f"{name} widget picture: {width} px")
+                if model["model_name"] != "ImageModel" or buffer["path"] != ["value"]:
+                    continue
+                if model["state"].get("format") == "svg+xml":  # scaled down by its CSS
+                    layout = state[model["state"]["layout"].removeprefix("IPY_MODEL_")]
+                    if layout["state"].get("max_width") != "100%":
+                        too_wide.append(f"{name} widget picture: SVG not fitted")
+                    continue
+                width = _png_width(base64.b64decode(buffer["data"]))
+                if width > OUTPUT_WIDTH:
+                    too_wide.append(f"{name} widget picture: {width} px")
     assert too_wide == []
 
 

@@ -54,3 +54,16 @@ def test_the_slider_replays_plan_3d_frame_and_timeline_together(watched):
     assert bytes(view.timeline.value).startswith(PNG)
     with pytest.raises(ValueError, match="does not exist"):
         view.show(len(view.moments))
+
+
+def test_the_step_replay_plays_shows_the_clock_and_plain_labels(watched):
+    from carebook.home import format_time
+
+    view, _ = watched
+    assert not view.play.disabled and view.play.max == view.slider.max
+    moment = view.show(1)
+    assert view.clock.value == format_time(moment.time)
+    labels = view.labels(moment.plan)
+    root = view.graphs[moment.plan].root
+    assert labels[root] == "Gives the message “Please do not go out at night”"
+    assert all("_" not in label for label in labels.values())

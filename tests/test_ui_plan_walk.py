@@ -76,3 +76,13 @@ def test_every_caption_of_every_run_reads_as_a_caregiver_would(protocol):
                 seen = walk.wording.observation(str(node.observe), step.observed, domain)
                 assert f" {seen[:1].upper()}{seen[1:]}." in body
             assert body.endswith(" Done.") == (number == count)
+
+
+def test_the_picture_is_svg_with_plain_labels_scaled_to_the_output(walk):
+    walk.show(2)
+    svg = bytes(walk.picture.value).decode("utf-8")
+    assert walk.picture.format == "svg+xml" and svg.startswith("<svg")
+    assert walk.picture.layout.max_width == "100%" and walk.picture.layout.height == "auto"
+    assert "Gives the message" in svg and "notify medicine" not in svg  # plain words drawn
+    step = walk.execution.steps[1]
+    assert walk.graph.nodes[step.node].action in walk.action.value  # the full action told

@@ -108,7 +108,15 @@ class AnswerError(CarebookError, ValueError):
         super().__init__(str(self))
 
     def __str__(self) -> str:
-        text = f"question '{self.question}'"
+        return self._message(f"question '{self.question}'")
+
+    def told(self, asked: str) -> str:
+        """The message as a caregiver's form shows it: the question named by its text
+        (``asked``), as the caregiver reads it, instead of its id."""
+        return self._message(f"the question {quote(asked, 200)}")
+
+    def _message(self, named: str) -> str:
+        text = named
         text += f", sentence {self.number}: " if self.number is not None else ": "
         if self.answer is not None:
             text += f"{quote(self.answer)}: "

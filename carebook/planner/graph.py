@@ -192,6 +192,66 @@ class PlanGraph:
             "nodes": {node.id: node.to_json() for node in self.walk()},
         }
 
+    # -- graph exports (graphviz, networkx) --------------------------------------------
+    def edges(self) -> list[tuple[str, str, str]]:
+        """``(source, target, label)`` of every edge, breadth-first; the label is
+        ``"yes"`` / ``"no"`` after a sensing step, ``""`` otherwise (target may be goal)."""
+        return [(node.id, child, "" if value is None else ("yes" if value else "no"))
+                for node in self.walk() for value, child in node.successors()]
+
+    def to_dot(self, labels: dict[str, str] | None = None, name: str = "plan") -> str:
+        """The plan as a graphviz ``digraph`` (``dot -Tsvg plan.dot``).
+
+        Each node's label is ``labels[id]`` when given (e.g. the short plain words of
+        :meth:`carebook.planner.wording.Wording.short`), else its grounded action; the
+        tooltip is always the full action (and the fact a sensing step observes).
+        Sensing steps are amber diamonds, the goal one green terminal.
+        """
+        def quoted(text: str) -> str:
+            escaped = text.replace("\\", "\\\\").replace('"', '\\"')
+            return '"' + escaped.replace("\n", "\\n") + '"'
+
+        lines = [f"digraph {quoted(name)} {{", "  rankdir=TB;",
+                 '  node [shape=box, style="rounded,filled", fillcolor="#d6e6fb", '
+                 'fontname="Helvetica"];']
+        for node in self.walk():
+            tooltip = node.action + (f" ? ({node.observe})" if node.is_sensing else "")
+            shape = ', shape=diamond, fillcolor="#ffe8a8"' if node.is_sensing else ""
+            label = (labels or {}).get(node.id, node.action)
+            lines.append(f"  {quoted(node.id)} [label={quoted(label)}, "
+                         f"tooltip={quoted(tooltip)}{shape}];")
+        if any(target == GOAL for _, target, _ in self.edges()) or self.root == GOAL:
+            lines.append(f'  {quoted(GOAL)} [label="goal", shape=circle, '
+                         'fillcolor="#3a9d3a", fontcolor=white];')
+        for source, target, label in self.edges():
+            text = f" [label={quoted(label)}]" if label else ""
+            lines.append(f"  {quoted(source)} -> {quoted(target)}{text};")
+        lines.append("}")
+        return "\n".join(lines) + "\n"
+
+    def to_networkx(self, labels: dict[str, str] | None = None):
+        """The plan as a ``networkx.MultiDiGraph`` (networkx is imported here only).
+
+        Node attributes: ``action``, ``observe`` (or None), ``label`` (``labels[id]`` or
+        the action); the goal is the node ``"goal"``.  Edge attributes: ``label``
+        (``"yes"``, ``"no"`` or ``""``) and ``observed`` (True, False or None).  A
+        multigraph, because a sensing step whose outcome does not matter has both its
+        edges to the same successor.
+        """
+        import networkx as nx
+
+        out = nx.MultiDiGraph(status=self.status, root=self.root)
+        for node in self.walk():
+            out.add_node(node.id, action=node.action, observe=node.observe,
+                         label=(labels or {}).get(node.id, node.action))
+        for node in self.walk():
+            for value, child in node.successors():
+                if child == GOAL and GOAL not in out:
+                    out.add_node(GOAL, action=None, observe=None, label="goal")
+                out.add_edge(node.id, child, observed=value,
+                             label="" if value is None else ("yes" if value else "no"))
+        return out
+
     def dumps(self, indent: int | None = 2) -> str:
         return json.dumps(self.to_json(), indent=indent)
 

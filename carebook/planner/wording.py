@@ -81,6 +81,31 @@ class Wording:
         words = self.described(node.schema, params, node.args, action=True)
         return f"The robot does: {words}."
 
+    def short(self, node: PlanNode, domain: Domain | None) -> str:
+        """A short plain label for a drawn plan node: the action's sentence without
+        "The robot" and the full stop ("Gives the message “It is time ...”"; words made from
+        PDDL names lose their bracketed arguments) and, for a sensing step that branches,
+        on a second line the question it answers ("finds the person?").
+
+        The full grounded action belongs in the picture's caption or tooltip.
+        """
+        text = self.action(node, domain).rstrip(".")
+        if text.startswith("The robot does: "):  # words made from names: drop the extras
+            text = re.sub(r" \(.*\)$", "", text[len("The robot does: "):])
+        elif text.startswith("The robot "):
+            text = text[len("The robot "):]
+        text = text[:1].upper() + text[1:]
+        if node.branches and domain is not None:
+            seen = self.observation(str(node.observe), True, domain)
+            for lead in ("it ", "the "):
+                seen = seen[len(lead):] if seen.startswith(lead) else seen
+            text += f"\n{seen}?"
+        return text
+
+    def labels(self, graph: PlanGraph, domain: Domain | None) -> dict[str, str]:
+        """:meth:`short` for every node of ``graph`` (node id -> label)."""
+        return {node.id: self.short(node, domain) for node in graph.walk()}
+
     def described(self, name: str, params: tuple[TypedName, ...], args: tuple[str, ...],
                   action: bool = False) -> str:
         """Words for an undescribed action or fact, built from its names.

@@ -8,9 +8,12 @@ underneath -- seed 000's dispatcher walking the plan.  Beside it is the meshcat 
 the home (:mod:`~carebook.ui.meshcat_view`): with ``live=True`` the meshcat server
 follows the robot and the person while the episode runs (JupyterLab); otherwise the
 static export carries the recorded episode as an animation (notebooks under test,
-reports).  After the episode one slider replays the log: the plan at that step, the
-robot and the person where they were then, and the sensor timeline up to that moment
-move together.
+reports), with its own play / pause, time slider, simulated clock and speed under the
+view (:mod:`~carebook.ui.playback`).  After the episode a play button and one slider
+replay the log step by step, the simulated clock of the step beside them: the plan at
+that step, the robot and the person where they were then, and the sensor timeline up to
+that moment move together.  Plan boxes carry short plain labels (the protocol's
+wording); the caption names the full task.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ from IPython.display import display
 
 from carebook.home.clock import format_time
 from carebook.planner import PlanGraph
+from carebook.planner.wording import Wording
 from carebook.tasks.log import EpisodeLog
 from carebook.ui.meshcat_view import EpisodeRecorder, HomeView
 from carebook.ui.plan_figure import draw_plan
@@ -54,10 +58,17 @@ class EpisodeView:
         Use the live meshcat server (JupyterLab) instead of the static export.
     every
         Seconds of simulated time between two recorded 3D frames.
+    speed
+        The 3D replay's speed factor (1.0: as fast as the simulated clock).
+    interval
+        Milliseconds per logged step when the step replay plays.
     """
 
-    def __init__(self, home, *, live: bool = False, every: float = 0.5) -> None:
-        self.home, self.live, self.every = home, live, every
+    def __init__(self, home, *, live: bool = False, every: float = 0.5, speed: float = 1.0,
+                 interval: int = 1500) -> None:
+        self.home, self.live, self.every, self.speed = home, live, every, speed
+        self.domain = None  # the protocol's domain, for the plan's plain labels
+        self._labels: dict[int, dict[str, str]] = {}
         self.view = HomeView(home, live=live)
         self.view.set_camera("overview")
         self.log = EpisodeLog(lambda: home.clock.now)
@@ -73,9 +84,14 @@ class EpisodeView:
         self.timeline = widgets.Image(format="png")
         self.slider = widgets.IntSlider(value=0, min=0, max=0, description="step",
                                         disabled=True, continuous_update=False)
+        self.play = widgets.Play(value=0, min=0, max=0, interval=interval, disabled=True,
+                                 description="replay")
+        widgets.jslink((self.play, "value"), (self.slider, "value"))
+        self.clock = widgets.Label("--:--:--")
         self.slider.observe(lambda change: self.show(change["new"]), names="value")
         plan = widgets.VBox([self.caption, self.picture], layout=widgets.Layout(width="50%"))
-        self.widget = widgets.VBox([widgets.HBox([plan, self.scene]), self.slider,
+        self.widget = widgets.VBox([widgets.HBox([plan, self.scene]),
+                                    widgets.HBox([self.play, self.slider, self.clock]),
                                     self.timeline])
         self.log.listen(self._event)
 
@@ -85,15 +101,16 @@ class EpisodeView:
         from carebook.executive import run_episode
 
         def start(home) -> None:
-            self.recorder = EpisodeRecorder(self.view, every=self.every)
+            self.recorder = EpisodeRecorder(self.view, every=self.every, speed=self.speed)
 
+        self.domain = getattr(protocol, "domain", None)
         self.result = run_episode(protocol, self.home, log=self.log, on_trigger=start,
                                   **options)
         if self.recorder is not None:
             self.recorder.finish(play=False)
         if self.moments:
-            self.slider.max = len(self.moments) - 1
-            self.slider.disabled = False
+            self.slider.max = self.play.max = len(self.moments) - 1
+            self.slider.disabled = self.play.disabled = False
             self.slider.value = len(self.moments) - 1  # shows the last step
             if self.slider.max == 0:
                 self.show(0)
@@ -132,11 +149,21 @@ class EpisodeView:
                                    tuple(self._trail), caption))
 
     # -- showing -------------------------------------------------------------------------
+    def labels(self, plan: int) -> dict[str, str] | None:
+        """Short plain labels of plan ``plan``'s nodes (None until the domain is known)."""
+        if self.domain is None:
+            return None
+        if plan not in self._labels:
+            self._labels[plan] = Wording.load().labels(self.graphs[plan], self.domain)
+        return self._labels[plan]
+
     def _draw(self, moment: Moment, figure: bool = True) -> None:
         self.caption.value = moment.caption
+        self.clock.value = format_time(moment.time)
         if moment.plan < 0 or not figure:
             return
-        fig = draw_plan(self.graphs[moment.plan], current=moment.node, trail=moment.trail)
+        fig = draw_plan(self.graphs[moment.plan], current=moment.node, trail=moment.trail,
+                        labels=self.labels(moment.plan))
         self.picture.value = _png(fig)
 
     def _show_scene(self) -> None:

@@ -39,6 +39,12 @@ import umsgpack
 
 from carebook.atomic import write_text
 from carebook.home.visuals import VisualShape, landmarks, link_frame, visual_shapes
+from carebook.ui.playback import (
+    FRAME_RATE,
+    PlaybackTimeline,
+    playback_bar,
+    playback_timeline,
+)
 from carebook.ui.scene_labels import draw_labels
 from carebook.ui.view_framing import ASPECT, CameraPose, frame_from_above, frame_house
 
@@ -61,6 +67,7 @@ class StaticWindow:
     def __init__(self) -> None:
         self.nodes: dict[str, dict] = {}
         self.animation: bytes | None = None
+        self.playback: PlaybackTimeline | None = None  # the control under an animation
 
     def send(self, command: object) -> None:
         """Apply one meshcat command (``SetObject``, ``SetTransform``, ...) to the tree."""
@@ -118,7 +125,9 @@ class StaticWindow:
                 "  for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i);\n"
                 "  viewer.handle_command_bytearray(bytes);\n}\n"
                 "console.log(\"carebook: scene loaded (\" + commands.length + \" commands)\");\n"
-                "</script></body></html>\n")
+                "</script>\n"
+                + (playback_bar(self.playback) if self.playback and self.animation else "")
+                + "</body></html>\n")
 
     def close(self) -> None:
         self.nodes.clear()
@@ -330,12 +339,16 @@ class EpisodeRecorder:
     """Samples moving bodies while a home runs and plays them back as an animation.
 
     ``recorder = EpisodeRecorder(view, every=0.5)`` samples every ``every`` seconds of
-    simulated time; ``recorder.finish()`` sends the meshcat animation to the view.
+    simulated time; ``recorder.finish()`` sends the meshcat animation to the view.  The
+    animation runs at ``speed`` times the simulated clock (still spells shortened, see
+    :mod:`carebook.ui.playback`) and waits for its play button: a static page carries
+    play / pause, a time slider, the simulated clock and a speed choice under the view.
     """
 
-    def __init__(self, view: HomeView, every: float = 0.5, fps: int = 10) -> None:
-        self.view, self.every, self.fps = view, every, fps
+    def __init__(self, view: HomeView, every: float = 0.5, speed: float = 1.0) -> None:
+        self.view, self.every, self.speed = view, every, speed
         self.frames: list[tuple[float, list[np.ndarray]]] = []
+        self.timeline: PlaybackTimeline | None = None
         self._paths = view.moving_paths()
         self._next = view.home.clock.now
         self._stop = view.home.on_step(self.capture)
@@ -348,15 +361,23 @@ class EpisodeRecorder:
         self.frames.append((home.clock.now, [_matrix(*self.view._frame(b, link))
                                              for b, link, _ in self._paths]))
 
-    def finish(self, play: bool = True) -> Animation:
-        """Stop recording and attach the animation to the view (one frame per sample)."""
+    def finish(self, play: bool = False) -> Animation:
+        """Stop recording and attach the animation to the view (one keyframe per sample,
+        at its :class:`~carebook.ui.playback.PlaybackTimeline` time).
+
+        ``play``: start playing at once (live views); a static page waits for its button.
+        """
         self._stop()
-        animation = Animation(default_framerate=self.fps)
-        for i, (_, poses) in enumerate(self.frames):
-            with animation.at_frame(self.view.root, i) as frame:
+        self.timeline = playback_timeline([t for t, _ in self.frames], self.every,
+                                          self.speed)
+        animation = Animation(default_framerate=FRAME_RATE)
+        for frame_number, (_, poses) in zip(self.timeline.frames(), self.frames, strict=True):
+            with animation.at_frame(self.view.root, frame_number) as frame:
                 for (_, _, path), pose in zip(self._paths, poses, strict=True):
                     frame[path].set_transform(pose)
         self.view.vis.set_animation(animation, play=play, repetitions=1)
+        if self.view.window is not None:
+            self.view.window.playback = self.timeline
         if self.view.preset == "overview":  # frame the whole drive, not where it ended
             self.view.set_camera("overview", focus=self.robot_path())
         return animation

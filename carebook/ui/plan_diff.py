@@ -5,13 +5,21 @@ caregivers")."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
 from carebook.knowledge.customise import Customisation
-from carebook.ui.plan_figure import draw_plan, extent, layout, save_figure
+from carebook.ui.plan_figure import (
+    PlanPicture,
+    draw_plan,
+    extent,
+    layout,
+    plan_picture,
+    save_figure,
+)
 
 
 def _size(result: Customisation, baseline: bool) -> tuple[float, float]:
@@ -38,6 +46,30 @@ def draw_customisation(result: Customisation, *, baseline: bool = True) -> Figur
     draw_plan(result.graph, highlight=result.diff.added, ax=axes[0][columns - 1],
               title=f"(b) {result.protocol}: customised (new steps green)")
     return fig
+
+
+@dataclass(frozen=True)
+class PlanPictures:
+    """Plan pictures shown one under the other, each at the output's full width."""
+
+    pictures: tuple[PlanPicture, ...]
+
+    def _repr_html_(self) -> str:
+        return "".join(f"<div style='margin-bottom:1em'>{p._repr_html_()}</div>"
+                       for p in self.pictures)
+
+
+def customisation_picture(result: Customisation, *, baseline: bool = True) -> PlanPictures:
+    """The customised plan with its new steps green, in short plain labels, and above it
+    (``baseline``) the old plan -- SVG pictures that scale to the output width, one under
+    the other so neither shrinks to a half; hovering a box shows its PDDL action."""
+    pictures = []
+    if baseline:
+        pictures.append(plan_picture(result.baseline, result.domain,
+                                     title=f"(a) {result.protocol}: baseline"))
+    pictures.append(plan_picture(result.graph, result.domain, highlight=result.diff.added,
+                                 title=f"(b) {result.protocol}: customised (new steps green)"))
+    return PlanPictures(tuple(pictures))
 
 
 def save_customisation_figure(result: Customisation, path: str | Path, *,

@@ -13,19 +13,19 @@ the node being executed".
 from __future__ import annotations
 
 import html
-import io
 
 import ipywidgets as widgets
-import matplotlib.pyplot as plt
 from IPython.display import display
 
 from carebook.pddl import Domain
 from carebook.planner import Execution, PlanGraph
 from carebook.planner.wording import Wording
-from carebook.ui.plan_figure import draw_plan
+from carebook.ui.plan_figure import MAX_HEIGHT, draw_plan, plan_svg
 
-DPI = 90  # the picture's resolution, unless that makes it wider than ...
-MAX_WIDTH = 900  # [px] ... a notebook's output area (JupyterLab's is about 1000 px)
+#: the picture scales down to the output area's width and to a height that keeps the
+#: late steps of a tall plan on screen
+PICTURE_LAYOUT = {"max_width": "100%", "max_height": f"{MAX_HEIGHT - 100}px",
+                  "width": "auto", "height": "auto"}
 
 
 class PlanWalk:
@@ -58,10 +58,12 @@ class PlanWalk:
         self.play = widgets.Play(value=1, min=1, max=count, interval=interval)
         widgets.jslink((self.play, "value"), (self.slider, "value"))
         self.caption = widgets.HTML()
-        self.picture = widgets.Image(format="png")
+        self.action = widgets.HTML()  # the step's full grounded action, under the caption
+        self.picture = widgets.Image(format="svg+xml", layout=widgets.Layout(**PICTURE_LAYOUT))
+        self.labels = self.wording.labels(graph, domain)
         self.slider.observe(lambda change: self.show(change["new"]), names="value")
         self.widget = widgets.VBox([widgets.HBox([self.play, self.slider]), self.caption,
-                                    self.picture])
+                                    self.action, self.picture])
         self.show(1)
 
     def _checked(self, number: object) -> int:
@@ -107,13 +109,12 @@ class PlanWalk:
             self.slider.value = number  # the slider's observer draws the step
             return
         steps = self.execution.steps
+        node = self.graph.nodes[steps[number - 1].node]
         self.caption.value = f"<b>{html.escape(self.describe(number), quote=False)}</b>"
-        fig = draw_plan(self.graph, current=steps[number - 1].node,
+        self.action.value = f"<small>PDDL: <code>{html.escape(node.action)}</code></small>"
+        fig = draw_plan(self.graph, current=node.id, labels=self.labels,
                         trail=[s.node for s in steps[:number - 1]], title=self.title)
-        png = io.BytesIO()  # sized to the output area, never wider than it
-        fig.savefig(png, format="png", dpi=min(DPI, MAX_WIDTH / fig.get_figwidth()))
-        plt.close(fig)
-        self.picture.value = png.getvalue()
+        self.picture.value = plan_svg(fig, {}, fit=False).encode("utf-8")
 
     def _ipython_display_(self) -> None:
         display(self.widget)

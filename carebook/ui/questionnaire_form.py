@@ -118,6 +118,8 @@ class QuestionnaireForm:
         self.result: Customisation | None = None
         self.failure: str | None = None
         self.version: Version | None = None
+        #: the customisation whose plan the form shows under Submit (None: none shown)
+        self.shown: Customisation | None = None
         self._widgets: dict[str, Any] = {}
         self._messages: dict[str, Any] = {}
         self._root: Any = None
@@ -154,7 +156,7 @@ class QuestionnaireForm:
                 for number, sentence in enumerate(value[question.id], 1):
                     parse_sentence(sentence, self.vocabulary, question.id, number)
         except AnswerError as error:
-            self.errors[question.id] = str(error)
+            self.errors[question.id] = error.told(question.text)
         self._show_message(question.id)
 
     def submit(self) -> Customisation | None:
@@ -170,6 +172,7 @@ class QuestionnaireForm:
         """
         self.failure = None
         self.result = None
+        self._clear_result()  # a failed submit must not leave the last plan on show
         self._typing.flush()
         self.errors.pop("(answers)", None)  # a clash found by the last submit
         for question in self.questionnaire.questions:
@@ -184,15 +187,15 @@ class QuestionnaireForm:
             result = customise(self.protocol, self.answers, options=self.options)
         except AnswerError as error:  # answers that clash, or a call for help taken away
             key = error.question if error.question in self.questionnaire.ids else "(answers)"
-            self.errors[key] = str(error)
+            told = error.told(self.questionnaire.question(key).text) \
+                if key in self.questionnaire.ids else str(error)
+            self.errors[key] = told
             self._show_message(key)
-            shown = self.questionnaire.question(key).text if key in self.questionnaire.ids \
-                else key
             if isinstance(error, LostCallError):  # told first, saved once confirmed
                 self._show_status(f"Nothing was saved. Warning: {error.problem}")
             else:
-                self._show_status(f"The answer to \"{shown}\" needs a change before the "
-                                  f"robot can use it:\n{error}")
+                self._show_status(f"An answer needs a change before the robot can use "
+                                  f"it:\n{told}")
             return None
         except (PlanningFailed, PddlError, CarebookError) as failure:  # no plan, no merge
             return self._fail(failure)
@@ -220,8 +223,7 @@ class QuestionnaireForm:
         for key in self.answers:
             self._show_value(key)
             self._show_message(key)
-        if self._output is not None:
-            self._output.clear_output()
+        self._clear_result()
         self.version = version
         self._show_status(f"Went back to version {number} (saved as version "
                           f"{version.number}).")
@@ -311,19 +313,22 @@ class QuestionnaireForm:
         if self._status is not None:
             self._status.value = f"<pre style='white-space:pre-wrap'>{html.escape(text)}</pre>"
 
+    def _clear_result(self) -> None:
+        self.shown = None
+        if self._output is not None:
+            self._output.clear_output()
+
     def _show_result(self) -> None:
+        self.shown = self.result
         if self._output is None or self.result is None:
             return
-        import matplotlib.pyplot as plt
         from IPython.display import display
 
-        from carebook.ui.plan_diff import draw_customisation
+        from carebook.ui.plan_diff import customisation_picture
 
         self._output.clear_output()
         with self._output:
             print(self.result.diff.text())
             print()
             print(self.result.plain())
-            figure = draw_customisation(self.result)
-            display(figure)
-            plt.close(figure)
+            display(customisation_picture(self.result))
