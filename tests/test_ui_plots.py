@@ -97,3 +97,24 @@ def test_dwa_pixels_are_centred_on_their_samples() -> None:
         centres_v = bottom + (np.arange(rows) + 0.5) * (top - bottom) / rows
         assert centres_w == pytest.approx(w)
         assert centres_v == pytest.approx(v)
+
+
+def test_a_drive_label_explains_a_drive_that_did_not_move(drive) -> None:
+    _, outcomes = drive
+    assert plots.drive_label("to the person", outcomes[0]) == "to the person: arrived, 2.0 m"
+    still = _outcome("succeeded", [(0.2, 0.2), (0.2, 0.2)])
+    assert plots.drive_label("close to the pill box", still) == (
+        "close to the pill box: already in place, 0.0 m")
+    assert plots.drive_label("to the shelf", outcomes[2]) == "to the shelf: blocked, 1.1 m"
+
+
+def test_the_chosen_velocity_is_a_labelled_star_that_is_never_clipped() -> None:
+    wall = np.c_[np.full(15, 1.0), np.linspace(-0.4, 0.4, 15)]
+    space = (np.linspace(0.0, 0.5, 6), np.linspace(-1.0, 1.0, 9))
+    result = dwa.evaluate(np.zeros(3), (0.3, 0.0), np.array([3.0, 0.0]), wall, POLYGON,
+                          window=space)
+    fig = plots.plot_dwa_utility(result)
+    stars = [line for ax in fig.axes for line in ax.get_lines() if line.get_marker() == "*"]
+    assert len(stars) == 3 and not any(star.get_clip_on() for star in stars)
+    legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert legend == [f"chosen: v {result.command[0]:.2f} m/s, ω {result.command[1]:.2f} rad/s"]

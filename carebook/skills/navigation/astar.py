@@ -15,7 +15,8 @@ import heapq
 from carebook.skills.navigation.grid_graph import INF, GridGraph, GridPath
 
 
-def astar(graph: GridGraph, start: int, goal: int) -> GridPath | None:
+def astar(graph: GridGraph, start: int, goal: int, trace: list[int] | None = None
+          ) -> GridPath | None:
     """Shortest path from ``start`` to ``goal`` on ``graph``, or ``None`` if unreachable.
 
     Parameters
@@ -25,6 +26,9 @@ def astar(graph: GridGraph, start: int, goal: int) -> GridPath | None:
         side of unit cost, see :mod:`~.grid_graph`).
     start, goal
         Flat cell ids.
+    trace
+        If given, the ids of the expanded cells are appended to it (to draw the search,
+        :mod:`carebook.skills.navigation.expansions`).
 
     Returns
     -------
@@ -55,6 +59,8 @@ def astar(graph: GridGraph, start: int, goal: int) -> GridPath | None:
                 g[v] = candidate
                 parent[v] = u
                 heappush(open_list, (candidate + h[v], -candidate, v))
+    if trace is not None:
+        trace.extend(i for i, done in enumerate(closed) if done)
     if g[goal] == INF:
         return None
     cells = [goal]

@@ -84,6 +84,7 @@ class Region:
         self.differs = np.zeros(0, dtype=np.int64)  # CSR entries that differ from base
         self.version = 0  # bumped whenever the region's costs change
         self.settled = 0  # cells settled by searches so far (the work figure)
+        self.trace: list[int] | None = None  # a list: the cells searches settle go in
         self.n_gates = self.gates.size
         self.extra: int | None = None
         self.overrides: dict[int, Tree] = {}
@@ -124,6 +125,8 @@ class Region:
         dist, pred = dijkstra(self.base_matrix if base else self.matrix, directed=True,
                               indices=sources, return_predecessors=True)
         self.settled += int(np.isfinite(dist).sum())
+        if self.trace is not None:  # the grid cells these searches settled
+            self.trace.extend(int(c) for c in self.cells[np.isfinite(dist).any(axis=0)])
         return dist, pred.astype(np.int64)
 
     def tree_from(self, cell: int) -> Tree:

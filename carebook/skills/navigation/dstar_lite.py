@@ -53,6 +53,7 @@ class DStarLite:
         self.s_goal = goal
         self.s_last = start
         self.expanded = 0  # vertices expanded since the last plan()
+        self.trace: list[int] | None = None  # a list: every expanded vertex is appended
         self.rekeyed = 0  # vertices whose key was found out of date at U's top, ditto
         self.initialize()
 
@@ -105,6 +106,7 @@ class DStarLite:
         key = self.calculate_key  # every key of the search is calculate_key's
         heappush, heappop, heapreplace = heapq.heappush, heapq.heappop, heapq.heapreplace
         expanded = rekeyed = 0
+        trace = self.trace
         while U:
             top = U[0]
             u = top[2]
@@ -126,6 +128,8 @@ class DStarLite:
                 rekeyed += 1
                 continue
             expanded += 1
+            if trace is not None:
+                trace.append(u)
             if g_u > rhs_u:  # locally overconsistent: settle g(u) = rhs(u)
                 g[u] = rhs_u
                 queued[u] = None

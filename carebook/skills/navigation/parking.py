@@ -251,3 +251,35 @@ def largest_clear_spot(
     if len(objects):
         clearance = np.minimum(clearance, cKDTree(objects).query(grid)[0])
     return grid[int(np.argmax(clearance))]
+
+
+def rule_breaks(result: ParkingResult, options: ParkingOptions | None = None) -> list[str]:
+    """The §4.1.1 parking rules the chosen pose breaks, in words (``[]``: none).
+
+    Every task: the pose faces the target and lies in the target's sector.  A person:
+    outside the personal space.  A surface: within the detector's range.  Grasp and
+    release: within the arm's reach.
+    """
+    o = options or ParkingOptions()
+    target, pose = result.target, result.chosen
+    if pose is None:
+        return [f"no feasible parking pose for the {target.task} target"]
+    offset = pose.xy - np.array([target.x, target.y])
+    distance = float(np.hypot(*offset))
+    breaks = []
+    side = abs(math.remainder(math.atan2(offset[1], offset[0]) - target.theta, 2 * math.pi))
+    if side > target.sector + 1e-9:
+        breaks.append(f"the pose is {math.degrees(side):.0f}° off the target's front, "
+                      f"outside its ±{math.degrees(target.sector):.0f}° sector")
+    facing = abs(math.remainder(pose.theta - math.atan2(-offset[1], -offset[0]), 2 * math.pi))
+    if facing > 1e-6:
+        breaks.append(f"the robot looks {math.degrees(facing):.1f}° away from the target")
+    if target.task is ParkingTask.PERSON and distance <= o.personal_space:
+        breaks.append(f"{distance:.2f} m from the person, inside the "
+                      f"{o.personal_space:g} m personal space")
+    if target.task is ParkingTask.SURFACE and distance > o.detection_range:
+        breaks.append(f"{distance:.2f} m from the surface, beyond the detector's "
+                      f"{o.detection_range:g} m")
+    if target.task in (ParkingTask.GRASP, ParkingTask.RELEASE) and distance > o.arm_reach:
+        breaks.append(f"{distance:.2f} m from the object, beyond the arm's {o.arm_reach:g} m")
+    return breaks
