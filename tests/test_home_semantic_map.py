@@ -124,3 +124,10 @@ def test_load_of_a_broken_map_names_the_file(tmp_path: Path, content: bytes) -> 
     assert str(path) in str(error.value)
     with pytest.raises(HomeError, match="cannot read"):
         SemanticMap.load(tmp_path / "missing.xml")
+
+
+def test_a_parking_pose_prints_rounded_and_named(smap: SemanticMap) -> None:
+    pose = smap.parking_poses("high_shelf")[0]
+    text = str(pose)
+    assert text == f"({pose.x:.2f} m, {pose.y:.2f} m) facing {round(math.degrees(pose.theta))}°"
+    assert "e-" not in text and "-0°" not in text and len(text) < 40

@@ -41,6 +41,9 @@ class ParkingPose:
     y: float  # [m]
     theta: float  # [rad] heading, facing the object
 
+    def __str__(self) -> str:
+        return f"({self.x:.2f} m, {self.y:.2f} m) facing {round(math.degrees(self.theta))}°"
+
 
 @dataclass
 class SmallObject:
