@@ -118,3 +118,14 @@ def test_the_chosen_velocity_is_a_labelled_star_that_is_never_clipped() -> None:
     assert len(stars) == 3 and not any(star.get_clip_on() for star in stars)
     legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert legend == [f"chosen: v {result.command[0]:.2f} m/s, ω {result.command[1]:.2f} rad/s"]
+
+
+def test_parking_markers_are_named_in_the_legend() -> None:
+    from carebook.skills.navigation.parking import ParkingTarget, ParkingTask, select_parking
+
+    person = ParkingTarget(1.0, 1.0, 0.0, ParkingTask.PERSON, np.radians(60))
+    result = select_parking(person, np.array([3.0, 1.5]), np.zeros((0, 2)),
+                            footprint_radius=0.3)
+    fig = plots.plot_parking([result])
+    assert _legend(fig) == ["rejected candidate", "feasible candidate", "target: person",
+                            "chosen pose (arrow: heading)"]

@@ -22,7 +22,7 @@ from carebook.home.clock import format_time
 
 #: the reference answers, by exercise (notebook number and name)
 REFERENCE: dict[str, Any] = {
-    "00.first_sensor": "motion_hall",
+    "00.first_sensor": "motion_living_room",  # seed 7: the person starts in the living room
     "01.world_for_call": {"person_is_approached": True, "is_on mediciness": False},
     "02.world_for_emergency": {"is_on door_after_request": True,
                                "is_on door_after_video": True},
