@@ -64,7 +64,9 @@ def test_the_picture_is_svg_that_fits_with_the_full_action_on_hover(bottle) -> N
     picture = plan_picture(bottle.graph, bottle.domain, highlight=bottle.diff.added)
     svg = picture.svg
     head = svg[:svg.index(">")]
-    assert "viewBox" in head and ' width="' not in head and f"max-width:{MAX_WIDTH}px" in head
+    assert "viewBox" in head and f"max-width:min(100%,{MAX_WIDTH}px)" in head
+    width = float(re.search(r' width="([\d.]+)pt"', head).group(1))
+    assert width <= 10 * 72  # drawn at most 10 inches wide: text at its size, unless shrunk
     titles = re.findall(r"<title>([^<]*)</title>", svg)
     assert "show_bottle bottle bottle" in titles and len(titles) == len(bottle.graph)
     assert "Show the medication bottle: show_bottle bottle bottle" in picture.caption
@@ -96,3 +98,14 @@ def test_to_networkx_is_the_same_graph(bottle) -> None:
 
     assert nx.is_directed_acyclic_graph(exported)
     assert all(nx.has_path(exported, graph.root, n) for n in exported.nodes)
+
+
+def test_a_customisation_is_drawn_in_the_words_of_its_own_steps(bottle) -> None:
+    from carebook.ui.plan_diff import customisation_picture
+
+    before, after = customisation_picture(bottle).pictures
+    assert "(a) medication: baseline" in before.svg and "(b) medication" in after.svg
+    labels = [label for label, _ in after.steps]
+    assert "Shows the person where the medication bottle is" in labels
+    assert "Looks for the medication bottle finds the medication bottle?" in labels
+    assert all("mediciness" not in label for label in labels)

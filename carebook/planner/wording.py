@@ -99,6 +99,8 @@ class Wording:
             seen = self.observation(str(node.observe), True, domain)
             for lead in ("it ", "the "):
                 seen = seen[len(lead):] if seen.startswith(lead) else seen
+            if seen.lower().startswith(text.lower() + " "):  # "find the bottle succeeded"
+                seen = seen[len(text) + 1:]
             text += f"\n{seen}?"
         return text
 

@@ -119,7 +119,7 @@ def plot_parking(results: Sequence[ParkingResult], costmap: Costmap | None = Non
                  title: str = "", layout=None) -> Figure:
     """Parking candidates (grey: rejected, green: feasible), each target (named by its
     task) and the chosen pose, all in the legend; with a ``layout``, the rooms' names."""
-    fig = Figure(figsize=(6, 6))
+    fig = Figure(figsize=(8.5, 6))
     ax = fig.add_subplot()
     if costmap is not None:
         draw_costmap(ax, costmap, layout)
@@ -138,8 +138,9 @@ def plot_parking(results: Sequence[ParkingResult], costmap: Costmap | None = Non
                      color="tab:red", length_includes_head=True,
                      label="chosen pose (arrow: heading)" if first else None)
     ax.set_aspect("equal")
-    ax.legend(loc="upper right", fontsize=7)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8)  # off the map
     ax.set_title(title or "parking candidates around each target")
+    fig.tight_layout()
     return fig
 
 
@@ -230,7 +231,7 @@ def plot_drive(costmap: Costmap, outcomes: Sequence[NavigationOutcome], title: s
     elif isinstance(labels, str) or len(labels) != len(outcomes):
         raise ValueError(f"plot_drive needs one label per outcome ({len(outcomes)}), "
                          f"got {labels!r}")
-    fig = Figure(figsize=(6, 6))
+    fig = Figure(figsize=(6, 7))
     ax = fig.add_subplot()
     draw_costmap(ax, costmap, layout)
     for outcome, label in zip(outcomes, labels, strict=True):
@@ -239,6 +240,7 @@ def plot_drive(costmap: Costmap, outcomes: Sequence[NavigationOutcome], title: s
         x, y, yaw = outcome.final_pose
         ax.arrow(x, y, 0.3 * np.cos(yaw), 0.3 * np.sin(yaw), width=0.04, color="tab:red",
                  length_includes_head=True)
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), fontsize=8)  # off the map
     ax.set_title(title or "driven trajectories")
+    fig.tight_layout()
     return fig

@@ -65,9 +65,10 @@ def customisation_picture(result: Customisation, *, baseline: bool = True) -> Pl
     the other so neither shrinks to a half; hovering a box shows its PDDL action."""
     pictures = []
     if baseline:
-        pictures.append(plan_picture(result.baseline, result.domain,
+        pictures.append(plan_picture(result.baseline, result.domain, wording=result.wording,
                                      title=f"(a) {result.protocol}: baseline"))
-    pictures.append(plan_picture(result.graph, result.domain, highlight=result.diff.added,
+    pictures.append(plan_picture(result.graph, result.domain, wording=result.wording,
+                                 highlight=result.diff.added,
                                  title=f"(b) {result.protocol}: customised (new steps green)"))
     return PlanPictures(tuple(pictures))
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import html
 import io
-import re
 import textwrap
 from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
@@ -32,7 +31,7 @@ GOAL_COLOUR = "#3a9d3a"
 WALK_COLOUR = "#d62728"
 MAX_INCHES = 10.0  # a drawing at most this wide: 1000 px at matplotlib's default 100 dpi
 MAX_WIDTH = 900  # [px] an SVG plan picture on screen, at most (JupyterLab's output ~1000)
-MAX_HEIGHT = 700  # [px] ... and at most this tall, so the late steps stay in sight
+MAX_HEIGHT = 700  # [px] the live plan walk's picture at most this tall: late steps in sight
 
 
 def layout(graph: PlanGraph) -> tuple[dict[str, tuple[float, float]], list[tuple]]:
@@ -175,9 +174,9 @@ def draw_plan(graph: PlanGraph, *, highlight: Collection[str] = (), current: str
 class PlanPicture:
     """A plan drawing as SVG that scales to the notebook's output width.
 
-    ``svg`` has no fixed size (a ``viewBox``; at most :data:`MAX_WIDTH` px wide and
-    :data:`MAX_HEIGHT` px tall on screen), and each node holds a ``<title>``: hovering a
-    box shows its full grounded action.  ``steps`` lists the same, ``(label, action)``
+    ``svg`` keeps the drawing's size but never grows wider than the output area (at most
+    :data:`MAX_WIDTH` px), and each node holds a ``<title>``: hovering a box shows its
+    full grounded action.  ``steps`` lists the same, ``(label, action)``
     per node, shown under the picture in a fold-out caption.
     """
 
@@ -200,9 +199,10 @@ class PlanPicture:
 def plan_svg(fig: Figure, tooltips: dict[str, str], fit: bool = True) -> str:
     """``fig`` as SVG with a tooltip on each node box; closes the figure.
 
-    ``fit``: no fixed size -- inline in a page it scales to the container's width (at
-    most :data:`MAX_WIDTH` by :data:`MAX_HEIGHT` px); otherwise the figure's own size
-    (for an ``<img>``, which its CSS scales down).
+    ``fit``: inline in a page, the drawing keeps its own size (so every plan's text is
+    the same size) unless that is wider than the output area, where it shrinks to the
+    area's width (at most :data:`MAX_WIDTH` px); otherwise the figure's own size (for an
+    ``<img>``, which its CSS scales down).
     """
     out = io.StringIO()
     try:
@@ -211,11 +211,9 @@ def plan_svg(fig: Figure, tooltips: dict[str, str], fit: bool = True) -> str:
         plt.close(fig)
     text = out.getvalue()
     text = text[text.index("<svg"):]
-    if not fit:
-        return text
-    text = re.sub(r'<svg([^>]*?) width="[^"]*" height="[^"]*"',
-                  rf'<svg\1 style="width:100%;max-width:{MAX_WIDTH}px;'
-                  rf'max-height:{MAX_HEIGHT}px"', text, count=1)
+    if fit:
+        text = text.replace("<svg ", f'<svg style="max-width:min(100%,{MAX_WIDTH}px);'
+                            'height:auto" ', 1)
     for node_id, tip in tooltips.items():
         text = text.replace(f'<g id="plan-node-{node_id}">',
                             f'<g id="plan-node-{node_id}"><title>{html.escape(tip)}</title>', 1)
