@@ -55,12 +55,12 @@ def test_plan_walk_steps_through_the_execution(medication_plan):
     walk = PlanWalk(graph, run, domain)
     assert walk.slider.max == len(run.steps) == 4
     assert "looks for the person" in walk.caption.value
-    first = walk.picture.value
-    assert first[:8] == b"\x89PNG\r\n\x1a\n"
+    first = bytes(walk.picture.value)
+    assert first.startswith(b"<svg") and walk.picture.format == "svg+xml"
     walk.slider.value = 3
     assert walk.caption.value.startswith("<b>Step 3 of 4: The robot checks the medication "
                                          "sensor.")
     assert "The medication has not been taken." in walk.caption.value
     walk.slider.value = 4
     assert walk.caption.value.endswith("Done.</b>")
-    assert walk.picture.value != first  # the drawing follows the step
+    assert bytes(walk.picture.value) != first  # the drawing follows the step
