@@ -36,6 +36,11 @@ from carebook.home.sensors import ContactSensor, Hub, MotionSensor, SensorOption
 
 DOOR_LEAF_HEIGHT = 2.0  # [m]
 DOOR_LEAF_THICKNESS = 0.04  # [m]
+#: [m] how far a small object is put into the surface it rests on: Bullet makes a contact
+#: only once two bodies overlap, so an object put even a hair above the surface falls
+#: freely through it for a whole step (g dt² = 2.45 cm at the home's 50 ms) and creeps
+#: back out over seconds
+REST_OVERLAP = 1e-4
 
 
 @dataclass(frozen=True)
@@ -127,11 +132,15 @@ class Home:
     def _box(self, name: str, center: tuple[float, float, float],
              half: tuple[float, float, float], color: tuple[float, ...], mass: float = 0.0,
              yaw: float = 0.0, collide: bool = True, cylinder: bool = False) -> int:
-        """A box (or an upright cylinder of radius ``half[0]``) body named ``name``."""
+        """A box (or an upright cylinder of radius ``half[0]``) body named ``name``.
+
+        A cylinder collides as its bounding box: Bullet's cylinder-on-box contact is not
+        stable at the home's 50 ms step (a cup resting within ~0.2 m of a table's edge
+        sinks through it and walks), its box-on-box contact is."""
         c = self.client
         shape = ({"shapeType": pb.GEOM_CYLINDER, "radius": half[0]} if cylinder
                  else {"shapeType": pb.GEOM_BOX, "halfExtents": half})
-        col = pb.createCollisionShape(**shape, height=2 * half[2], physicsClientId=c) \
+        col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=c) \
             if collide else -1
         vis = pb.createVisualShape(**shape, length=2 * half[2], physicsClientId=c,
                                    rgbaColor=[*color[:3], color[3] if len(color) > 3 else 1.0])
@@ -168,9 +177,17 @@ class Home:
         for obj in layout.objects.values():
             f = layout.furniture[obj.on]
             pos = (f.center[0] + obj.offset[0], f.center[1] + obj.offset[1],
-                   f.height + obj.size[2] / 2 + 1e-3)
+                   f.height + obj.size[2] / 2 - REST_OVERLAP)
             self._box(obj.name, pos, tuple(s / 2 for s in obj.size), obj.color, obj.mass,
                       cylinder=obj.shape != "box")
+            self._at_rest(obj.name)
+
+    def _at_rest(self, name: str) -> None:
+        """Let a small object fall asleep once it is still, so that it stays put (no
+        rocking and walking at the coarse step) until something touches it and wakes it."""
+        pb.changeDynamics(self.bodies[name], -1,
+                          activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING,
+                          physicsClientId=self.client)
 
     def _leaf_pose(self, door: str, is_open: bool) -> tuple[tuple, tuple, float]:
         """(center, half extents, yaw) of a door leaf, closed in the gap or swung inwards."""
@@ -281,13 +298,15 @@ class Home:
             raise ValueError("give a position `at` or a furniture name `on`")
         parent = on or self.semantic_map.supporting_object(at[0], at[1])
         spec = layout.objects[name]
-        z = (layout.furniture[parent].height if parent else 0.0) + spec.size[2] / 2 + 1e-3
+        z = (layout.furniture[parent].height if parent else 0.0) + spec.size[2] / 2 \
+            - REST_OVERLAP
         c, body = self.client, self.bodies[name]
         pb.resetBasePositionAndOrientation(body, [at[0], at[1], z],
                                            pb.getQuaternionFromEuler([0, 0, yaw]),
                                            physicsClientId=c)
         pb.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=c)
         pb.setCollisionFilterGroupMask(body, -1, 1, 0xFFFF, physicsClientId=c)
+        self._at_rest(name)
         self._held.discard(name)
         self.semantic_map.move_small_object(name, (at[0], at[1], z), parent)
         return parent
