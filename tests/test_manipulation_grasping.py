@@ -15,7 +15,7 @@ from carebook.skills.manipulation.grasp_states import (
     table_grasp_states,
 )
 from carebook.skills.manipulation.grasping import grasp_from_table
-from carebook.skills.manipulation.hand import TABLE_OPEN
+from carebook.skills.manipulation.hand import ROOTS, SHELF_OPEN, TABLE_OPEN, fingertip_offset
 from carebook.skills.manipulation.kinematics import arm_kinematics
 from carebook.skills.manipulation.reaches import READY
 
@@ -49,19 +49,47 @@ def test_shelf_grasp_states_follow_eqs_9_and_10() -> None:
     with Home("default", seed=0, script="quiet_evening") as home:
         shelf = surface_of(home, "high_shelf")
         robot_xy = np.array([6.1, 2.6])  # in front of the shelf's west edge (x = 6.65)
-        home.place_object("pill_box", at=(6.74, 2.6), on="high_shelf")
-        near = shelf_grasp_states(observed_box(home, "pill_box"), shelf, robot_xy)
+        home.place_object("pill_box", at=(6.74, 2.6), on="high_shelf", yaw=0.2)
+        box = observed_box(home, "pill_box")
+        near = shelf_grasp_states(box, shelf, robot_xy)
         home.place_object("pill_box", at=(6.8, 2.6), on="high_shelf")
         far = shelf_grasp_states(observed_box(home, "pill_box"), shelf, robot_xy)
     s_l, d = shelf.nearest_edge(np.array([6.74, 2.6]), robot_xy)
     assert s_l == pytest.approx([-1, 0, 0]) and d == pytest.approx(0.09)
     assert far == []  # Eq. 9: its near end (9 cm in) is beyond the finger's reach
-    assert len(near) == 5
+    assert len(near) == 2 * 3 * 5  # insets x tilts x thetas
+    u = box.rotation[:, 0] * np.sign(box.rotation[:, 0] @ s_l)  # the end face's normal
+    top = box.center[2] + 0.025
     for gs in near:
         z, x = gs.palm.rotation[:, 2], gs.palm.rotation[:, 0]
-        assert z @ s_l < -0.9  # fingers point back over the shelf, along -s_l
-        assert abs(x @ s_l) < 0.25  # the closing axis stays across the edge
-    assert sorted(round(g.cost, 3) for g in near) == [0.0, 0.02, 0.02, 0.04, 0.04]
+        assert z @ -u > 0.95  # fingers point back over the shelf, square to the box's end
+        assert x[2] < -0.9  # the closing axis points down: c on top, a and b below
+        # forward kinematics of SHELF_OPEN: the dominant fingertip on the box's top...
+        tip_c = gs.palm.position + gs.palm.rotation @ fingertip_offset("c", gs.fingers)
+        assert tip_c[2] == pytest.approx(top + 0.011, abs=1e-6)
+        assert (box.center - tip_c)[:2] @ -u[:2] == pytest.approx(0.06 - gs.inset, abs=1e-6)
+        # ...the residual fingers' roots below the shelf top (a finger's radius below
+        # when the hand is not turned about its axis), beyond its edge
+        low = 1.75 - (0.01 if "theta=+0.00" in gs.label else 0.0)
+        for f in ("a", "b"):
+            root = gs.palm.position + gs.palm.rotation @ ROOTS[f]
+            assert root[2] < low and root[0] < 6.65 - 0.01
+    assert min(g.cost for g in near) == 0.0
+
+
+def test_fingertip_kinematics_match_pybullet() -> None:
+    from carebook.home.bullet import pb
+
+    with Home("default", seed=0, script="quiet_evening") as home:
+        robot = home.robot
+        for posture in (SHELF_OPEN, TABLE_OPEN):
+            robot.set_joint_positions(posture)
+            origin, quat = robot.link_pose("grasp_frame")
+            rot = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
+            for f in "abc":
+                tip = robot.link_pose(f"finger_{f}_tip")[0]
+                assert rot.T @ (tip - origin) == pytest.approx(fingertip_offset(f, posture),
+                                                               abs=1e-6)
 
 
 def test_table_grasp_states_face_the_surface_one_per_side_face() -> None:
@@ -101,14 +129,14 @@ def test_grasp_from_the_table_lifts_the_pill_box(at: tuple[float, float], yaw_ba
     assert result.chosen is result.candidates[0] and result.chosen.feasible
 
 
-@pytest.mark.parametrize(("seed", "strategy"), [(0, "shelf"), (1, "shelf, then from above")])
+@pytest.mark.parametrize(("seed", "strategy"), [(0, "shelf"), (2, "shelf, then from above")])
 def test_grasp_from_the_high_shelf_on_fixed_seeds(seed: int, strategy: str) -> None:
     from carebook.skills.manipulation.trials import shelf_trial
 
     trial = shelf_trial(seed)
     result = trial.result
     assert result.success, result.reason
-    assert result.strategy == strategy  # seed 0: the seed's own grasp; seed 1: the fallback
+    assert result.strategy == strategy  # seed 0: the seed's own grasp; seed 2: the fallback
     assert result.closure is not None and result.closure.closed
     assert result.landing is not None and result.landing.peak_force <= result.landing.force_bound
     assert result.lifted > 0.01

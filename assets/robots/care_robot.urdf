@@ -230,7 +230,7 @@
     <parent link="finger_a_link_1"/><child link="finger_a_link_2"/>
     <origin xyz="0 0 0.045" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.2" upper="1.6" effort="2" velocity="2"/>
+    <limit lower="-1.0" upper="1.6" effort="2" velocity="2"/>
   </joint>
   <link name="finger_a_link_3">
     <inertial><origin xyz="0 0 0.015" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="3e-06" ixy="0" ixz="0" iyy="3e-06" iyz="0" izz="1.5e-06"/></inertial>
@@ -241,7 +241,7 @@
     <parent link="finger_a_link_2"/><child link="finger_a_link_3"/>
     <origin xyz="0 0 0.035" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.2" upper="1.6" effort="2" velocity="2"/>
+    <limit lower="-1.0" upper="1.6" effort="2" velocity="2"/>
   </joint>
   <!-- finger_a fingertip force-sensor frame -->
   <link name="finger_a_tip">
@@ -273,7 +273,7 @@
     <parent link="finger_b_link_1"/><child link="finger_b_link_2"/>
     <origin xyz="0 0 0.045" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.2" upper="1.6" effort="2" velocity="2"/>
+    <limit lower="-1.0" upper="1.6" effort="2" velocity="2"/>
   </joint>
   <link name="finger_b_link_3">
     <inertial><origin xyz="0 0 0.015" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="3e-06" ixy="0" ixz="0" iyy="3e-06" iyz="0" izz="1.5e-06"/></inertial>
@@ -284,7 +284,7 @@
     <parent link="finger_b_link_2"/><child link="finger_b_link_3"/>
     <origin xyz="0 0 0.035" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.2" upper="1.6" effort="2" velocity="2"/>
+    <limit lower="-1.0" upper="1.6" effort="2" velocity="2"/>
   </joint>
   <!-- finger_b fingertip force-sensor frame -->
   <link name="finger_b_tip">
@@ -316,7 +316,7 @@
     <parent link="finger_c_link_1"/><child link="finger_c_link_2"/>
     <origin xyz="0 0 0.045" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.6" upper="0.2" effort="2" velocity="2"/>
+    <limit lower="-1.6" upper="1.0" effort="2" velocity="2"/>
   </joint>
   <link name="finger_c_link_3">
     <inertial><origin xyz="0 0 0.015" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="3e-06" ixy="0" ixz="0" iyy="3e-06" iyz="0" izz="1.5e-06"/></inertial>
@@ -327,7 +327,7 @@
     <parent link="finger_c_link_2"/><child link="finger_c_link_3"/>
     <origin xyz="0 0 0.035" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.6" upper="0.2" effort="2" velocity="2"/>
+    <limit lower="-1.6" upper="1.0" effort="2" velocity="2"/>
   </joint>
   <!-- finger_c fingertip force-sensor frame -->
   <link name="finger_c_tip">

@@ -14,13 +14,14 @@ from __future__ import annotations
 import numpy as np
 
 from carebook.home import Home
-from carebook.skills.manipulation.arm_control import ArmController
-from carebook.skills.manipulation.grasp_states import observed_box, surface_of
+from carebook.skills.manipulation.arm_control import ArmController, driving_step
+from carebook.skills.manipulation.grasp_states import Surface, observed_box, surface_of
 from carebook.skills.manipulation.grasping import grasp_from_table, release_on_surface
 from carebook.skills.manipulation.hand import TABLE_OPEN
 from carebook.skills.manipulation.kinematics import HandPose
 from carebook.skills.manipulation.reaches import READY
-from carebook.skills.manipulation.shelf_grasp import grasp_from_shelf
+from carebook.skills.manipulation.redundancy import reach
+from carebook.skills.manipulation.shelf_grasp import grasp_from_shelf, tuck_for_shelf
 from carebook.skills.navigation.navigate import Navigator
 from carebook.skills.navigation.parking import largest_clear_spot
 from carebook.tasks.contract import Outcome
@@ -29,7 +30,12 @@ PILL_BOX = "pill_box"
 REACH = 0.68  # [m] base to object the arm works best at (the grasp trials' 0.62–0.72 m)
 DOCK_SPEED = 0.15  # [m/s]
 NEAR = 1.0  # [m] a release spot this close needs no navigation, only docking
-TUCK = np.array([0.35, 0.0, 1.2])  # [m] the hand close to the chest, base frame, to drive
+SHELF_STANDOFF = 0.55  # [m] base to the shelf's edge for the high-shelf grasp
+#: [m] base frame: where the hand carries an object while driving, first reachable
+#: one (above the 0.27 m base disc, so the arm adds nothing to the footprint navigation
+#: keeps clear), the hand keeping the grasp's orientation
+TUCK = np.array([0.35, 0.0, 1.2])  # [m] the hand close to the chest, base frame
+CARRY = (np.array([0.15, 0.0, 1.4]), np.array([0.2, 0.0, 1.6]), TUCK)
 
 
 def close_in(home: Home, target: np.ndarray, reach: float = REACH) -> float:
@@ -57,6 +63,22 @@ def close_in(home: Home, target: np.ndarray, reach: float = REACH) -> float:
         home.step()
 
 
+def _square_up(home: Home, navigator: Navigator, surface: Surface) -> Outcome | None:
+    """Park :data:`SHELF_STANDOFF` in front of the shelf edge nearest the pill box,
+    facing it (as the shelf grasp trials do): the two-step parking leaves the robot
+    wherever the map had room, often at a slant, where the hand cannot face the box's
+    end square on."""
+    xy = home.object_position(PILL_BOX)[:2]
+    s_l, d = surface.nearest_edge(xy, np.array(home.robot.base_pose()[:2]))
+    goal = xy + (d + SHELF_STANDOFF) * s_l[:2]
+    with driving_step(home):
+        parked = navigator.navigate_to((*goal, float(np.arctan2(-s_l[1], -s_l[0]))))
+    if parked.succeeded:
+        return None
+    return Outcome("pill_box_not_fetched", "the robot could not park square in front of "
+                   f"the {surface.name}: {parked.reason}", {"navigation": parked.reason})
+
+
 def _ready(home: Home) -> ArmController:
     """The arm in its ready posture (fingers open), for a grasp or a release."""
     ctl = ArmController(home)
@@ -82,15 +104,26 @@ def fetch_pill_box(home: Home, navigator: Navigator) -> Outcome:
     surface = home.semantic_map.where_is(PILL_BOX).parent
     if surface is None:
         return Outcome("pill_box_not_fetched", "the pill box is not on any surface")
-    failed = _parked(navigator.approach_for_grasp(surface, PILL_BOX), "pill_box_not_fetched",
+    with driving_step(home):
+        parked = navigator.approach_for_grasp(surface, PILL_BOX)
+    failed = _parked(parked, "pill_box_not_fetched",
                      f"within reach of the pill box on the {surface}")
     if failed:
         return failed
-    close_in(home, home.object_position(PILL_BOX)[:2])
-    ctl = _ready(home)
-    box = observed_box(home, PILL_BOX)
     s = surface_of(home, surface)
     shelf = home.semantic_map.large_objects[surface].label == "shelf"
+    if shelf:  # the high-shelf strategy works square to the edge nearest the box
+        failed = _square_up(home, navigator, s)
+        if failed:
+            return failed
+    else:
+        close_in(home, home.object_position(PILL_BOX)[:2])
+    if shelf:  # straight to the tucked hand: the ready posture would sweep the shelf
+        ctl = ArmController(home)
+        tuck_for_shelf(ctl)
+    else:
+        ctl = _ready(home)
+    box = observed_box(home, PILL_BOX)
     result = (grasp_from_shelf if shelf else grasp_from_table)(ctl, PILL_BOX, box, s)
     detail = {"surface": surface, "strategy": result.strategy, "lifted_m": result.lifted,
               "grasp_s": result.duration}
@@ -110,9 +143,15 @@ def _release(home: Home, navigator: Navigator, surface: str, symbol: str) -> Out
     spot = largest_clear_spot(outline, objects)
     if np.hypot(*(spot - np.array(home.robot.base_pose()[:2]))) > NEAR:
         ctl = ArmController(home)
-        ctl.move_to(HandPose(TUCK, ctl.commanded_pose().rotation))  # carry it close
-        failed = _parked(navigator.approach_for_release(surface), f"{symbol}_not",
-                         f"in front of the {surface}")
+        rotation = ctl.commanded_pose().rotation
+        # carry it close: above the base, inside the footprint navigation keeps clear
+        carry = next((HandPose(p, rotation) for p in CARRY
+                      if reach(ctl.arm, ctl.state.q, HandPose(p, rotation)).reached), None)
+        if carry is not None:
+            ctl.move_to(carry)
+        with driving_step(home):  # the box rides on the grasp constraint
+            parked = navigator.approach_for_release(surface)
+        failed = _parked(parked, f"{symbol}_not", f"in front of the {surface}")
         if failed:
             return failed
     close_in(home, spot)

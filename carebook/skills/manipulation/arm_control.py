@@ -16,8 +16,9 @@ exerts on the hand, in base axes, low-pass filtered.
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass, field
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pinocchio as pin
@@ -44,6 +45,39 @@ class ManipulationError(RuntimeError):
 def manipulation_options(dt: float = PHYSICS_DT) -> HomeOptions:
     """Home options for manipulation: a fine physics step and the arm as motors."""
     return HomeOptions(dt=dt, robot=RobotOptions(dynamic_joints=True))
+
+
+DRIVING_DT = 0.05  # [s] the physics step while driving with the arm still
+
+
+@contextmanager
+def driving_step(home: Home, dt: float = DRIVING_DT) -> Iterator[Home]:
+    """Run ``home`` at the coarser physics step ``dt`` inside the ``with`` block, the arm
+    and hand held kinematically in the posture they have on entry, then go back to the
+    manipulation step and to the arm's motors.
+
+    Driving between surfaces needs no fine contact dynamics: the arm keeps its posture
+    and a held object stays on the hand's grasp constraint (``Robot.attach``), so the
+    drive runs at the home's ordinary 50 ms step instead of :data:`PHYSICS_DT` — 12
+    times fewer physics steps.  The arm cannot stay on its motors there: at 50 ms the
+    position motors let it sag to the floor under a held box, so it is held as the
+    kinematic robot holds its joints.  Fine contact work (landing, grasping, releasing)
+    must not happen inside the block.
+    """
+    robot = home.robot
+    fine, motors = home.options, robot.options
+    posture = robot.joint_positions()
+    home.options = replace(fine, dt=dt)
+    robot.options = replace(motors, dynamic_joints=False)
+    robot.set_joint_positions(posture)  # held right here
+    pb.setTimeStep(dt, physicsClientId=home.client)
+    try:
+        yield home
+    finally:
+        home.options = fine
+        robot.options = motors
+        robot.set_joint_positions(robot.joint_positions(), teleport=False)
+        pb.setTimeStep(fine.dt, physicsClientId=home.client)
 
 
 @dataclass(frozen=True)

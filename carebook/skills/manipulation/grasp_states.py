@@ -31,7 +31,13 @@ import numpy as np
 
 from carebook.home import Home
 from carebook.home.bullet import pb
-from carebook.skills.manipulation.hand import FINGER_LENGTH, SHELF_OPEN, TABLE_OPEN
+from carebook.skills.manipulation.hand import (
+    FINGER_LENGTH,
+    SHELF_OPEN,
+    TABLE_OPEN,
+    TIP_RADIUS,
+    fingertip_offset,
+)
 from carebook.skills.manipulation.kinematics import (
     ArmKinematics,
     HandPose,
@@ -100,6 +106,7 @@ class GraspState:
     label: str
     aperture: float  # [m] the object width the fingers close on
     cost: float = 0.0  # a preference penalty (the shelf's turned hands cost |θ| / 10)
+    inset: float = 0.0  # [m] shelf: the dominant fingertip's landing in from the box's end
 
 
 def observed_box(home: Home, name: str, rng: np.random.Generator | None = None,
@@ -154,37 +161,56 @@ def table_grasp_states(box: ObjectBox, surface: Surface, lam: float = 0.03
 
 def shelf_grasp_states(box: ObjectBox, surface: Surface, toward: np.ndarray,
                        epsilon: float = 0.0,
-                       thetas: tuple[float, ...] = (-0.4, -0.2, 0.0, 0.2, 0.4),
-                       tilt: float = 0.2, inset: float = 0.025) -> list[GraspState]:
-    """IGSs of the high-shelf strategy (§4.3.2, Eqs. 9–10), one per ``θ`` [rad].
+                       thetas: tuple[float, ...] = (-0.3, -0.15, 0.0, 0.15, 0.3),
+                       tilts: tuple[float, ...] = (0.1, 0.15, 0.2),
+                       insets: tuple[float, ...] = (0.04, 0.025)) -> list[GraspState]:
+    """IGSs of the high-shelf strategy (§4.3.2, Eqs. 9–10), one per tilt and ``θ``.
 
-    The dominant fingertip (finger c, the palm's −x side) targets the box's top ``ε``
-    above it (Eq. 9), ``inset`` [m] in from the box's end nearest the edge facing
-    ``toward`` (the robot); the fingers point back over the shelf along ``−ŝ_l`` tilted
-    down by ``tilt`` [rad]; ``θ`` turns the hand about ``ŝ_l``.  None when the box's
-    near end is further from the edge than the finger reaches (Eq. 9's ``|p_GN| > d``).
+    The dominant fingertip (finger c) targets the box's top ``ε`` above it (Eq. 9), each
+    of ``insets`` [m] in from the box's end nearest the edge facing ``toward`` (the
+    robot; a smaller inset keeps the hand further out, for a box further in);
+    the palm's axis ``z_G`` points back over the shelf along ``−ŝ_l``, tilted down by
+    ``tilt`` [rad] (squared up to the box's end face when the box is turned), and ``θ``
+    turns the hand about its palm axis (Eq. 10's set of angles).  The
+    palm is placed by the fingers' forward kinematics in :data:`~.hand.SHELF_OPEN`
+    (:func:`~.hand.fingertip_offset`), so the residual fingers' roots end up below the
+    shelf top, beyond its edge.  None when the box's near end is further from the edge
+    than the dominant finger reaches (Eq. 9's ``|p_GN| > d``).
     """
     n = surface.normal
     s_l, d = surface.nearest_edge(box.center[:2], toward)
     half_along = box.size @ np.abs(box.rotation.T @ s_l) / 2
     near = d - half_along  # the box's near end to the edge
-    if not np.isfinite(d) or near + inset > FINGER_LENGTH * np.cos(tilt):
+    if not np.isfinite(d) or near + min(insets) > FINGER_LENGTH:
         return []
     top = box.base_point(n) + (box.size @ np.abs(box.rotation.T @ n)) * n
-    tip_c = top + (half_along - inset) * s_l + (epsilon + 0.011) * n
-    z0 = -np.cos(tilt) * s_l - np.sin(tilt) * n
-    x0 = -n - (-n @ z0) * z0  # down, perpendicular to the fingers: from c to a and b
-    x0 /= np.linalg.norm(x0)
-    y0 = np.cross(z0, x0)
+    # the hand faces the box's end nearest the edge square on (the box may be turned on
+    # the shelf): u is that end face's normal, the side axis of the box closest to ŝ_l
+    sides = [sign * box.rotation[:, k] for k in range(3) if abs(box.rotation[:, k] @ n) < 0.5
+             for sign in (1.0, -1.0)]
+    k_best = int(np.argmax([a @ s_l for a in sides]))
+    u = sides[k_best] - (sides[k_best] @ n) * n
+    u /= np.linalg.norm(u)
+    half_u = float(box.size @ np.abs(box.rotation.T @ u)) / 2
+    offset = fingertip_offset("c", SHELF_OPEN)  # tip centre in the grasp frame
     out = []
-    for theta in thetas:
-        c, s = np.cos(theta), np.sin(theta)
-        x = c * x0 + s * y0
-        y = np.cross(z0, x)
-        # finger c's root: 0.03 along -x from the palm axis, 0.06 behind the grasp frame
-        palm = tip_c + 0.03 * x - (FINGER_LENGTH - 0.06) * z0
-        out.append(GraspState("shelf", HandPose(palm, _frame(x, y, z0)), dict(SHELF_OPEN),
-                              f"theta={theta:+.2f}", float(box.size[2]), abs(theta) / 10))
+    for inset in insets:
+        if near + inset > FINGER_LENGTH:
+            continue
+        tip_c = top + (half_u - inset) * u + (epsilon + TIP_RADIUS) * n
+        for tilt in tilts:
+            z0 = -np.cos(tilt) * u - np.sin(tilt) * n
+            x0 = -n - (-n @ z0) * z0  # down, perpendicular to the palm axis: c to a and b
+            x0 /= np.linalg.norm(x0)
+            y0 = np.cross(z0, x0)
+            for theta in thetas:
+                c, s = np.cos(theta), np.sin(theta)
+                x = c * x0 + s * y0
+                rotation = _frame(x, np.cross(z0, x), z0)
+                cost = (abs(theta) + abs(tilt - tilts[0]) + 2 * abs(inset - insets[0])) / 10
+                out.append(GraspState("shelf", HandPose(tip_c - rotation @ offset, rotation),
+                                      dict(SHELF_OPEN), f"inset={inset:.3f} tilt={tilt:.2f} "
+                                      f"theta={theta:+.2f}", float(box.size[2]), cost, inset))
     return out
 
 

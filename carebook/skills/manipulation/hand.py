@@ -7,8 +7,12 @@ closes along its x axis (a and b towards −x by lowering their angles, c toward
 raising its).  The seed's initial-grasp-state finger configurations (Fig. 8, taught by
 physical guidance on RAMCIP) are here fixed postures: :data:`TABLE_OPEN` — all three
 fingers open, the distal joints curled in so the fingertips, not the links, meet a flat
-box near its base — and :data:`SHELF_OPEN` — the dominant finger c straight, the
-residual fingers a and b open wide, the dominant finger's tip curled down onto the box.
+box near its base — and :data:`SHELF_OPEN` — the residual fingers a and b open wide,
+the dominant finger c bent back, away from them (0.8 rad), its distal joints curled
+(0.4 rad each) so its tip comes down onto the box: the hand sits low, beside the
+shelf's front face, with the residual fingers' roots below the shelf top, where they can
+swing under the box once it overhangs (this hand's residual roots sit 6 cm below the
+dominant finger's; with c straight they would be at a 5 cm box's own height).
 
 A grip force is set by capping the proximal joints' motor torque (``Robot.
 limit_joint_forces``): a fingertip ``FINGER_LENGTH`` from its proximal joint then
@@ -46,7 +50,24 @@ def posture(proximal: dict[str, float], curl: float = 0.2) -> dict[str, float]:
 
 TABLE_OPEN = posture({"a": 0.55, "b": 0.55, "c": 0.55})
 SHELF_OPEN = {**posture({"a": 1.5, "b": 1.5}, curl=0.0),
-              **{j: v for j, v in posture({"c": 0.0}, curl=0.2).items() if "_c_" in j}}
+              **{j: v for j, v in posture({"c": 0.8}, curl=0.4).items() if "_c_" in j}}
+#: finger roots in the grasp frame [m] (URDF: hand x ±0.03, y ±0.035, z 0.04; grasp
+#: frame at hand z 0.1) and the link lengths from the proximal joint to the tip centre
+ROOTS = {"a": np.array([0.03, 0.035, -0.06]), "b": np.array([0.03, -0.035, -0.06]),
+         "c": np.array([-0.03, 0.0, -0.06])}
+LINKS = (0.045, 0.035, 0.03)
+
+
+def fingertip_offset(finger: str, joint_positions: dict[str, float]) -> np.ndarray:
+    """Forward kinematics of one finger: its tip centre in the grasp frame [m] at
+    ``joint_positions`` (its three joints turn about the hand's y axis; a positive angle
+    turns z towards +x)."""
+    p = ROOTS[finger].copy()
+    angle = 0.0
+    for name, length in zip(joints(finger), LINKS, strict=True):
+        angle += joint_positions.get(name, 0.0)
+        p += length * np.array([np.sin(angle), 0.0, np.cos(angle)])
+    return p
 
 
 def finger_forces(robot: Robot) -> dict[str, float]:

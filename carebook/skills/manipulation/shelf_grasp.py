@@ -2,30 +2,38 @@
 
 The robot cannot reach over a high box, so it drags it to the edge first:
 
-1. **IGS** — one of :func:`~.grasp_states.shelf_grasp_states`, ranked by IK and
-   collisions: the hand points over the shelf, the dominant finger (c) above the box, the
-   residual fingers (a, b) open below the edge.
+1. **IGS** — one of :func:`~.grasp_states.shelf_grasp_states`, ranked by IK (solved from
+   :data:`TUCKED`) and collisions: the hand beside the shelf's front face, square to
+   the box's near end, the dominant finger (c) reaching over onto the box, the residual
+   fingers (a, b) open below the shelf top.
 2. **PGS** — the dominant finger lands on the box under the admittance law (the
    table's landing applied to one finger).
 3. The residual fingers close by the force law ``q̇_r = K (f_ref − |f_N|)`` until they
    press on the shelf's front face.
 4. The arm moves along ``ŝ_l`` (out over the edge) while the dominant finger keeps
-   pressing, so friction drags the box; the residual fingers keep closing and, when the
-   box overhangs the edge, snap under it: an opposable grasp (**FGS**).
-5. Force closure on the measured contacts, then (``GraspOptions.attach``) the hold
-   constraint, and the hand withdraws with the box.
+   pressing, so friction drags the box, until the dominant fingertip (the hand's own
+   kinematics) is at the edge; then, pressing lightly so the box does not tip, the hand
+   goes on until the residual fingers are clear of the face ("when the surface
+   constraint vanishes for the residual finger").
+5. The snap: the residual fingers close fast and curl under the overhanging box; force
+   closure on the measured contacts, then (``GraspOptions.attach``) the hold
+   constraint, and the hand withdraws with the box (**FGS**).
 6. When the FGS fails, the hand opens, withdraws, looks at the box again — now nearer
    the edge — and takes it from above with the table strategy (``strategy`` of the
-   result: ``"shelf, then from above"``).  carebook's robot reaches over a 1.75 m shelf
-   (RAMCIP's could not, which is why the seed drags), so this fallback is real.
+   result: ``"shelf, then from above"``); a box too far in for the dominant finger
+   (Eq. 9) is taken from above at once (``"from above"``).  carebook's robot reaches
+   over a 1.75 m shelf (RAMCIP's could not, which is why the seed drags).
 
-**Status, measured** (``carebook bench manipulation``): with ``care_robot.urdf``'s hand
-the seed's strategy reaches the PGS and drags the box towards the edge, but its FGS
-mostly fails.  The residual fingers' roots sit 6 cm below the dominant finger's, so with
-the dominant fingertip on a 5 cm box they are at the box's own height: the dragged box
-runs into them after little overhang, and the force-closure test refuses the edge pinch
-that remains; when the snap does close, the box is held.  Step 6 then takes the box,
-now nearer the edge, from above.  The bench counts which of the two held each box.
+**The hand, for this strategy.**  ``care_robot.urdf``'s residual fingers' roots sit 6 cm
+below the dominant finger's (the hand closes along its x axis), and its fingers used to
+flex only 0.2 rad past straight towards the palm.  With the dominant finger straight on
+a 5 cm box the residual fingers were then at the box's own height: the dragged box ran
+into them and they could never get under it.  The IGSs bend the dominant finger back
+(:data:`~.hand.SHELF_OPEN`) so the hand sits low with the residual roots below the shelf
+top, and the URDF's distal finger joints now flex 1 rad towards the palm (a real hand's
+fingers curl; the snap needs the residual fingertips to curl up under the box).  The
+proximal joints, which set the table grasp's closing, are unchanged.  The bench counts
+which strategy held each box.
 """
 
 from __future__ import annotations
@@ -64,7 +72,21 @@ PRESS_FORCE = 5.0  # [N] the dominant finger on the box
 RESIDUAL_FORCE = 1.5  # f_ref [N] of the residual fingers' force law
 RESIDUAL_GAIN = 0.6  # K [rad/(s N)]
 SLIDE_SPEED = 0.03  # [m/s]
+SNAP_CURL = 0.4  # [rad] each residual distal joint curls by this in the snap
+SLIDE_SLACK = 0.04  # [m] the drag's longest run past its plan (the box slips a little)
+SLIDE_PAST = 0.015  # [m] the hand goes on this far once the dominant finger is at the edge
+LIGHT_PRESS = 0.5  # [N] the dominant finger's press meanwhile
 OVER_SHELF = np.array([0.35, 0.0, 1.95])  # [m] base frame: where the hand turns down
+#: the hand tucked in front of the chest, pointing forward at shelf height (base frame):
+#: where the shelf strategy starts (its IGSs are solved from here)
+TUCKED = HandPose(np.array([0.35, 0.0, 1.85]),
+                  np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]))
+
+
+def tuck_for_shelf(ctl: ArmController) -> bool:
+    """Bring the arm to :data:`TUCKED` with the hand in :data:`~.hand.SHELF_OPEN`."""
+    ctl.robot.set_joint_positions(SHELF_OPEN, teleport=False)
+    return ctl.move_joints(reach(ctl.arm, READY, TUCKED).q)
 
 
 def _residual_step(ctl: ArmController, f_ref: float, gain: float) -> None:
@@ -91,9 +113,10 @@ def grasp_from_shelf(ctl: ArmController, name: str, box: ObjectBox, surface: Sur
     start_z = float(home.object_position(name)[2])
     toward = np.array(robot.base_pose()[:2])
     states = shelf_grasp_states(box, surface, toward)
-    if not states:
-        return GraspResult(False, "shelf", "the box is further from the edge than a finger "
-                           "reaches", duration=home.clock.now - t0)
+    if not states:  # Eq. 9: the seed's strategy does not apply; this robot reaches over
+        return _take_from_above(ctl, name, surface, o, t0, "from above",
+                                "the box is further from the edge than the dominant finger "
+                                "reaches; from above: ")
     candidates = rank_grasp_states(home, states, ctl.arm, ctl.state.q, ignore=(body,))
     if not candidates[0].feasible:
         return GraspResult(False, "shelf", "no initial grasp state is reachable and clear",
@@ -125,17 +148,33 @@ def grasp_from_shelf(ctl: ArmController, name: str, box: ObjectBox, surface: Sur
         ctl.servo(adm.x, adm.step(ctl.external_force(), home.options.dt), igs.rotation)
         if min(finger_forces(robot)[f] for f in RESIDUAL) > 0.5 * RESIDUAL_FORCE:
             break
-    # slide the box out along s_l, pressing on it; the residual fingers keep closing
+    # slide the box out along s_l, pressing on it, until the dominant fingertip (read by
+    # the hand's own kinematics) reaches the edge; the residual fingers keep closing
     adm.options = AdmittanceOptions(max_spring_force=6.0)
     half_along = box.size @ np.abs(box.rotation.T @ (base_rotation(base) @ s_l)) / 2
-    slide = max(distance - half_along, 0.0) + 0.5 * half_along  # a quarter overhangs
-    steps = int(slide / SLIDE_SPEED / home.options.dt)
-    for _ in range(steps):
-        adm.x_d = adm.x_d + SLIDE_SPEED * home.options.dt * s_l
-        if finger_forces(robot)["a"] + finger_forces(robot)["b"] > 0.1:
-            _residual_step(ctl, RESIDUAL_FORCE, RESIDUAL_GAIN)  # keep touching the face
-        ctl.servo(adm.x, adm.step(ctl.external_force(), home.options.dt), igs.rotation)
-    for _ in range(int(0.5 / home.options.dt)):  # the snap: residual fingers under the box
+    planned = max(distance - half_along, 0.0) + chosen.state.inset
+    dt = home.options.dt
+
+    def slide(until_edge: bool, length: float) -> None:
+        for _ in range(int(length / SLIDE_SPEED / dt)):
+            tip = robot.link_pose("finger_c_tip")[0][:2]
+            if until_edge and surface.nearest_edge(tip, toward)[1] <= 0.0:
+                return
+            adm.x_d = adm.x_d + SLIDE_SPEED * dt * s_l
+            if finger_forces(robot)["a"] + finger_forces(robot)["b"] > 0.1:
+                _residual_step(ctl, RESIDUAL_FORCE, RESIDUAL_GAIN)  # keep touching the face
+            ctl.servo(adm.x, adm.step(ctl.external_force(), dt), igs.rotation)
+
+    slide(True, planned + SLIDE_SLACK)
+    # then, pressing lightly (the box stays: a firm press past the edge would tip it),
+    # the hand goes on until the residual fingers are clear of the shelf's face
+    adm.f_d = adm.f_d * (LIGHT_PRESS / PRESS_FORCE)
+    slide(False, SLIDE_PAST)
+    # the snap: the residual fingers close fast and curl their distal joints up under
+    # the box (the URDF's distal joints flex 1 rad towards the palm)
+    robot.set_joint_positions({j: CLOSING[f] * SNAP_CURL for f in RESIDUAL
+                               for j in joints(f)[1:]}, teleport=False)
+    for _ in range(int(0.5 / home.options.dt)):
         _residual_step(ctl, o.grip_force, 4 * RESIDUAL_GAIN)
         ctl.servo(adm.x, adm.step(ctl.external_force(), home.options.dt), igs.rotation)
     closure = closure_of(home, body, box, o.friction, o.torsion)
@@ -168,16 +207,24 @@ def _from_above(ctl: ArmController, name: str, surface: Surface, s_l: np.ndarray
                 normal: np.ndarray, options: GraspOptions, t0: float) -> GraspResult:
     """The fallback when the FGS fails: open the hand, withdraw, look at the box again
     (it has been dragged towards the edge) and grasp it from above (§4.3.1)."""
-    home, robot = ctl.home, ctl.robot
+    robot = ctl.robot
     release_fingers(robot, SHELF_OPEN)
     held = ctl.commanded_pose()
     ctl.move_to(HandPose(held.position + 0.15 * s_l + 0.12 * normal, held.rotation), speed=0.1)
-    release_fingers(robot, TABLE_OPEN)
+    return _take_from_above(ctl, name, surface, options, t0, "shelf, then from above",
+                            "the fingers could not close under the box; from above: ")
+
+
+def _take_from_above(ctl: ArmController, name: str, surface: Surface, options: GraspOptions,
+                     t0: float, strategy: str, why: str) -> GraspResult:
+    """The table strategy (§4.3.1) on the shelf: the hand turned down over the shelf's
+    height, close to the chest, then the box looked at again and grasped from above."""
+    home = ctl.home
+    release_fingers(ctl.robot, TABLE_OPEN)
     over = reach(ctl.arm, READY, HandPose(OVER_SHELF, np.diag([-1.0, 1.0, -1.0]))).q
-    ctl.move_joints(over)  # hand down, over the shelf's height, close to the chest
+    ctl.move_joints(over)
     box = observed_box(home, name)
     result = grasp_from_table(ctl, name, box, surface, options)
-    reason = ("the fingers could not close under the box; from above: " + result.reason)
-    return GraspResult(result.success, "shelf, then from above", reason, result.candidates,
+    return GraspResult(result.success, strategy, why + result.reason, result.candidates,
                        result.chosen, result.landing, result.closure, result.lifted,
                        home.clock.now - t0)

@@ -20,16 +20,13 @@ from carebook.skills.manipulation.arm_control import ArmController, manipulation
 from carebook.skills.manipulation.grasp_states import observed_box, surface_of
 from carebook.skills.manipulation.grasping import GraspOptions, GraspResult, grasp_from_table
 from carebook.skills.manipulation.hand import SHELF_OPEN, TABLE_OPEN
-from carebook.skills.manipulation.kinematics import HandPose, arm_kinematics
+from carebook.skills.manipulation.kinematics import arm_kinematics
 from carebook.skills.manipulation.reaches import READY
 from carebook.skills.manipulation.redundancy import reach
-from carebook.skills.manipulation.shelf_grasp import grasp_from_shelf
+from carebook.skills.manipulation.shelf_grasp import TUCKED, grasp_from_shelf
 
 TABLE = "kitchen_table"
 SHELF = "high_shelf"
-#: the hand tucked in front of the chest, pointing forward at shelf height (base frame)
-TUCKED = HandPose(np.array([0.35, 0.0, 1.85]),
-                  np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]))
 POSITION_NOISE = 0.005  # [m] pose estimate error (1 σ, in the plane)
 YAW_NOISE = 0.05  # [rad]
 
