@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from carebook.home import Home
 from carebook.skills.manipulation.arm_control import manipulation_options
 from carebook.skills.navigation.navigate import Navigator
 from carebook.tasks import Outcome
-from carebook.tasks.handling import bring_pill_box_to_table, fetch_pill_box
+from carebook.tasks.handling import bring_pill_box_to_table, carry_pill_box, fetch_pill_box
 
 
 def test_fetch_the_pill_box_from_the_table_and_put_it_down_at_the_clear_spot() -> None:
@@ -38,3 +39,53 @@ def test_fetching_when_the_box_is_on_no_surface_says_so() -> None:
         outcome = fetch_pill_box(home, Navigator(home))
     assert outcome.symbol == "pill_box_not_fetched"
     assert "not on any surface" in outcome.reason
+
+
+def _in_hand(home: Home) -> np.ndarray:
+    """The pill box's position in the hand's frame [m]."""
+    from scipy.spatial.transform import Rotation
+
+    hand, quat = home.robot.link_pose("hand")
+    return Rotation.from_quat(quat).inv().apply(home.object_position("pill_box") - hand)
+
+
+def test_fetch_from_the_shelf_and_carry_it_to_the_table_held_all_the_way() -> None:
+    from carebook.skills.manipulation.arm_control import DRIVING_DT
+
+    with Home("default", seed=0, script="quiet_evening", options=manipulation_options()) as home:
+        home.place_object("pill_box", at=(6.74, 2.6), on="high_shelf")  # near end 3 cm in
+        navigator = Navigator(home)
+        fetched = fetch_pill_box(home, navigator)
+        assert fetched.symbol == "pill_box_fetched", fetched.reason
+        assert fetched.detail["strategy"] == "shelf"  # the seed's own strategy (§4.3.2)
+        box, robot = home.bodies["pill_box"], home.robot
+        start = np.array(robot.base_pose()[:2])
+        seen: dict = {"held": True, "near": 0.0, "steps": 0, "far": 0.0, "low": 9.0}
+
+        def watch(h: Home) -> None:  # every step of the drive: still in the hand?
+            if h.options.dt != DRIVING_DT:  # still at the fine step: the grip to keep
+                seen["grip"] = _in_hand(h)
+                return
+            seen["steps"] += 1
+            seen["held"] &= h.robot.held == box
+            seen["near"] = max(seen["near"], float(np.linalg.norm(
+                h.object_position("pill_box") - h.robot.link_pose("hand")[0])))
+            seen["low"] = min(seen["low"], float(h.object_position("pill_box")[2]))
+            seen["far"] = max(seen["far"], float(np.linalg.norm(
+                np.array(h.robot.base_pose()[:2]) - start)))
+
+        unsubscribe = home.on_step(watch)
+        carried = carry_pill_box(home, navigator, "kitchen_table")
+        unsubscribe()
+        slip = float(np.linalg.norm(_in_hand(home) - seen["grip"]))
+        table = home.layout.furniture["kitchen_table"]
+        gap_to_table = np.linalg.norm(np.array(robot.base_pose()[:2]) - np.array(table.center))
+        held = robot.held == box
+    assert carried.symbol == "pill_box_carried", carried.reason
+    assert held and seen["held"]  # never let go on the way
+    assert seen["far"] > 0.3  # it really drove (shelf to table: ~1 m apart in this kitchen)
+    assert seen["near"] < 0.2 and seen["low"] > 1.0  # in the hand, high, all the way
+    assert slip < 0.005  # where the grasp put it in the hand, after the drive
+    # the whole drive ran at the coarse step
+    assert seen["steps"] * DRIVING_DT == pytest.approx(carried.detail["drive_s"], abs=0.11)
+    assert gap_to_table < 1.5  # parked at the table

@@ -134,26 +134,52 @@ def fetch_pill_box(home: Home, navigator: Navigator) -> Outcome:
                    f"{result.reason}", detail)
 
 
-def _release(home: Home, navigator: Navigator, surface: str, symbol: str) -> Outcome:
-    if home.robot.held != home.bodies[PILL_BOX]:
-        return Outcome(f"{symbol}_not", "the robot is not holding the pill box")
+def release_spot(home: Home, surface: str) -> np.ndarray:
+    """The largest clear spot (x, y) on ``surface`` (§4.1.1), the pill box aside."""
     outline = np.array(home.layout.furniture[surface].footprint())
     names = [n for n in home.semantic_map.objects_on(surface) if n != PILL_BOX]
     objects = np.array([home.object_position(n)[:2] for n in names]).reshape(-1, 2)
-    spot = largest_clear_spot(outline, objects)
-    if np.hypot(*(spot - np.array(home.robot.base_pose()[:2]))) > NEAR:
-        ctl = ArmController(home)
-        rotation = ctl.commanded_pose().rotation
-        # carry it close: above the base, inside the footprint navigation keeps clear
-        carry = next((HandPose(p, rotation) for p in CARRY
-                      if reach(ctl.arm, ctl.state.q, HandPose(p, rotation)).reached), None)
-        if carry is not None:
-            ctl.move_to(carry)
-        with driving_step(home):  # the box rides on the grasp constraint
-            parked = navigator.approach_for_release(surface)
-        failed = _parked(parked, f"{symbol}_not", f"in front of the {surface}")
-        if failed:
-            return failed
+    return largest_clear_spot(outline, objects)
+
+
+def carry_pill_box(home: Home, navigator: Navigator, surface: str) -> Outcome:
+    """Drive the held pill box to the parking pose for a release on ``surface``
+    (``approach_for_release``, §4.1.1), the hand pulled in over the base: at the home's
+    50 ms step with the arm held kinematically, the box on the grasp constraint
+    (:func:`~carebook.skills.manipulation.arm_control.driving_step`).  Outcomes
+    ``pill_box_carried`` / ``pill_box_not_carried``."""
+    if home.robot.held != home.bodies[PILL_BOX]:
+        return Outcome("pill_box_not_carried", "the robot is not holding the pill box")
+    spot = release_spot(home, surface)
+    if np.hypot(*(spot - np.array(home.robot.base_pose()[:2]))) <= NEAR:
+        return Outcome("pill_box_carried", f"the {surface} is within reach already")
+    ctl = ArmController(home)
+    rotation = ctl.commanded_pose().rotation
+    # carry it close: above the base, inside the footprint navigation keeps clear
+    carry = next((HandPose(p, rotation) for p in CARRY
+                  if reach(ctl.arm, ctl.state.q, HandPose(p, rotation)).reached), None)
+    if carry is not None:
+        ctl.move_to(carry)
+    t0 = home.clock.now
+    with driving_step(home):  # the box rides on the grasp constraint
+        parked = navigator.approach_for_release(surface)
+    failed = _parked(parked, "pill_box_not_carried", f"in front of the {surface}")
+    if failed:
+        return failed
+    held = home.robot.held == home.bodies[PILL_BOX]
+    return Outcome("pill_box_carried" if held else "pill_box_not_carried",
+                   f"the robot brought the pill box in front of the {surface}" if held else
+                   "the pill box left the hand on the way",
+                   {"surface": surface, "drive_s": home.clock.now - t0})
+
+
+def _release(home: Home, navigator: Navigator, surface: str, symbol: str) -> Outcome:
+    if home.robot.held != home.bodies[PILL_BOX]:
+        return Outcome(f"{symbol}_not", "the robot is not holding the pill box")
+    carried = carry_pill_box(home, navigator, surface)
+    if carried.symbol != "pill_box_carried":
+        return Outcome(f"{symbol}_not", carried.reason, carried.detail)
+    spot = release_spot(home, surface)
     close_in(home, spot)
     result = release_on_surface(ArmController(home), PILL_BOX, surface_of(home, surface), spot)
     detail = {"surface": surface, "spot": [float(v) for v in spot],

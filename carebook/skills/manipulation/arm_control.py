@@ -61,23 +61,44 @@ def driving_step(home: Home, dt: float = DRIVING_DT) -> Iterator[Home]:
     drive runs at the home's ordinary 50 ms step instead of :data:`PHYSICS_DT` — 12
     times fewer physics steps.  The arm cannot stay on its motors there: at 50 ms the
     position motors let it sag to the floor under a held box, so it is held as the
-    kinematic robot holds its joints.  Fine contact work (landing, grasping, releasing)
-    must not happen inside the block.
+    kinematic robot holds its joints; and the grasp constraint alone lets a held box
+    swing off the hand at that step, so the box is also kept where the grasp put it in
+    the hand (massless, its pose set from the hand's after every step; the constraint
+    stays, and the box's mass comes back at the end).
+    Fine contact work (landing, grasping, releasing) must not happen inside the block.
     """
-    robot = home.robot
+    robot, c = home.robot, home.client
     fine, motors = home.options, robot.options
     posture = robot.joint_positions()
     home.options = replace(fine, dt=dt)
     robot.options = replace(motors, dynamic_joints=False)
     robot.set_joint_positions(posture)  # held right here
-    pb.setTimeStep(dt, physicsClientId=home.client)
+    pb.setTimeStep(dt, physicsClientId=c)
+    body = robot.held
+    unsubscribe = None
+    mass = 0.0
+    if body is not None:  # the grasp constraint alone lets the box swing at 50 ms
+        hand = [list(v) for v in robot.link_pose("hand")]
+        grip = pb.multiplyTransforms(*pb.invertTransform(*hand),
+                                     *pb.getBasePositionAndOrientation(body, physicsClientId=c))
+        mass = pb.getDynamicsInfo(body, -1, physicsClientId=c)[0]
+        pb.changeDynamics(body, -1, mass=0.0, physicsClientId=c)  # moved by the hand only
+
+        def keep(_home: Home) -> None:
+            pose = pb.multiplyTransforms(*[list(v) for v in robot.link_pose("hand")], *grip)
+            pb.resetBasePositionAndOrientation(body, *pose, physicsClientId=c)
+
+        unsubscribe = home.on_step(keep)
     try:
         yield home
     finally:
+        if unsubscribe is not None:
+            unsubscribe()
+            pb.changeDynamics(body, -1, mass=mass, physicsClientId=c)
         home.options = fine
         robot.options = motors
         robot.set_joint_positions(robot.joint_positions(), teleport=False)
-        pb.setTimeStep(fine.dt, physicsClientId=home.client)
+        pb.setTimeStep(fine.dt, physicsClientId=c)
 
 
 @dataclass(frozen=True)
