@@ -42,7 +42,7 @@ def test_each_branch_runs_the_pipeline_of_figure_13(protocol, graph):
     forgot = _calls(protocol, graph, {"person_is_found": True, "person_says_taken": False,
                                       "person_accepts": True, "intake_detected": True})
     assert forgot == [
-        "look_for_person()", "search_and_approach_person()",
+        "look_for_person()", "approach_person()",
         "remind_medication(medication_reminder)", "fetch_pill_box(navigate, shelf)",
         "fetch_pill_box(detect, shelf)", "fetch_pill_box(grasp, shelf)",
         "bring_pill_box(navigate, table)", "bring_pill_box(release, table)",
@@ -147,7 +147,7 @@ def test_carebook_run_ramcip_decider_plan_runs_the_plan_tree_on_the_robot(capsys
     doc = json.loads(capsys.readouterr().out)
     assert doc["decider"] == "plan" and doc["protocol"] == "ramcip"
     assert [s["task"] for s in doc["steps"]] == ["look_for_person",
-                                                 "search_and_approach_person",
+                                                 "approach_person",
                                                  "remind_medication", "monitor"]
     assert (doc["verdict"], doc["belief"]) == ("medication_taken", 1.0)
     assert doc["truth"]["medication_taken"] and doc["correct"]

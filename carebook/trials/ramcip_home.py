@@ -34,6 +34,7 @@ STEP_CATEGORIES = {
     ("monitor_intake", ""): "action_recognition",
     ("look_for_person", ""): "localisation",
     ("search_and_approach_person", ""): "localisation",
+    ("approach_person", ""): "localisation",
 }
 #: Outcomes that are a step's failure (the other outcome of a sensing step is an answer).
 FAILURES = ("not_parked_at_shelf", "not_parked_at_table", "pill_box_not_detected",

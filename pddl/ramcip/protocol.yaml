@@ -26,7 +26,7 @@ call_message: "The care robot: the medication of this evening has not been taken
 actions:
   look_for_person_found: {task: look_for_person}                          # Perc1
   look_for_person_not_found: {task: look_for_person}
-  approach_person: {task: search_and_approach_person}                     # Act1
+  approach_person: {task: approach_person}                                # Act1
   remind_answer_taken: {task: remind_medication, args: [medication_reminder]}  # Com1
   remind_answer_not_taken: {task: remind_medication, args: [medication_reminder]}
   park_at_storage: {task: fetch_pill_box, args: [navigate, "?p"]}          # Act2
