@@ -97,3 +97,20 @@ def test_answers_read_from_the_notebooks_objects(live) -> None:
         triplet="takes a pill")])
     assert exercises.check_missing_triplet(report, "drinks water").ok
     assert "was seen" in exercises.check_missing_triplet(report, "takes a pill").message
+
+
+def test_the_second_door_check_runs_the_students_door_on_the_rooms(live) -> None:
+    from carebook.home import load_layout
+
+    layout = load_layout("default")
+    check = exercises.check_second_door
+    # with the kitchen door shut the living room reaches the kitchen through the
+    # bedroom and the hall: closing a door of that way cuts it
+    assert check(layout, "kitchen_living", "living_room", "kitchen", "hall_kitchen").ok
+    assert check(layout, "kitchen_living", "living_room", "kitchen", "living_bedroom").ok
+    for wrong, says in (("front", "leads outside"), ("kitchen_living", "already shut"),
+                        ("garage", "there is no door")):
+        feedback = check(layout, "kitchen_living", "living_room", "kitchen", wrong)
+        assert not feedback.ok and says in feedback.message
+    # a door that leaves a way open is refused even where the rooms form a cycle
+    assert not check(layout, "hall_bedroom", "living_room", "kitchen", "hall_kitchen").ok

@@ -27,15 +27,9 @@ def run_ramcip_command(args: argparse.Namespace) -> int:
         raise CarebookError(f"carebook run ramcip does not take {', '.join(given)}")
     from carebook.executive.ramcip import run_ramcip
 
-    if args.decider == "plan":  # the plan tree of pddl/ramcip on the same evening
-        from carebook.executive.ramcip_plan import run_ramcip_plan
-
-        result = run_ramcip_plan(seed=args.seed, profile=args.profile, script=args.script,
-                                 layout=args.layout, start=args.start, log=args.log)
-    else:
-        result = run_ramcip(seed=args.seed, profile=args.profile, script=args.script,
-                            decider=args.decider or "pomdp", layout=args.layout,
-                            start=args.start, log=args.log)
+    result = run_ramcip(seed=args.seed, profile=args.profile, script=args.script,
+                        decider=args.decider or "pomdp", layout=args.layout,
+                        start=args.start, log=args.log)
     if args.json:
         print(json.dumps(result.to_json(), indent=2))
     else:

@@ -28,12 +28,12 @@ from carebook.pddl import Action, Atom, Formula, Problem
 from carebook.pddl.model import subformulas
 from carebook.planner import GOAL, PlanGraph, PlannerOptions, ground, plan
 from carebook.planner.grounding import apply_effects, holds
-from carebook.tasks.contract import Outcome, Situation, TaskCall, Verdict
+from carebook.tasks.contract import Concluding, Outcome, Situation, TaskCall, Verdict
 from carebook.tasks.log import EpisodeLog
 from carebook.tasks.registry import task_spec
 
 
-class PlanTreeDecider:
+class PlanTreeDecider(Concluding):
     """Seed 000's decider over one :class:`CareProtocol` (module docstring).
 
     Parameters
@@ -123,14 +123,6 @@ class PlanTreeDecider:
             self.node = node.next
         if self.node in (None, GOAL):
             self._finish()
-
-    @property
-    def done(self) -> bool:
-        return self._verdict is not None
-
-    @property
-    def verdict(self) -> Verdict | None:
-        return self._verdict
 
     # -- planning -----------------------------------------------------------------------
     def _plan(self, problem: Problem, known: dict[str, bool], why: str) -> None:

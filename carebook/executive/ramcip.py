@@ -10,8 +10,9 @@ scored against the person's ground truth (``took_medication`` in ``home.person.l
 as §6 scored the robot against the external camera.  The episode log (JSON lines)
 carries, after each observation, a ``belief`` event.
 
-``--decider plan`` runs the medication reminder's plan tree (seed 000) on the same
-evening, for comparison.
+``decider="plan"`` runs the plan tree of ``pddl/ramcip`` (the same scenario as a
+contingent protocol, :mod:`carebook.executive.ramcip_plan`) on the same evening, for
+comparison.
 """
 
 from __future__ import annotations
@@ -260,7 +261,7 @@ def run_ramcip(*, seed: int = 0, profile: str = "middle", script: str | None = N
         A scripted evening of the home (default: the episode file's); ``routine`` draws
         it from the profile.
     decider
-        ``pomdp`` (RAMCIP's) or ``plan`` (the medication reminder's plan tree).
+        ``pomdp`` (RAMCIP's) or ``plan`` (the plan tree of ``pddl/ramcip``).
     log
         Write the JSON-lines episode log here.
     tasks
@@ -279,7 +280,6 @@ def run_ramcip(*, seed: int = 0, profile: str = "middle", script: str | None = N
         raise RamcipEpisodeError(f"unknown decider {decider!r}; choose from {list(DECIDERS)}")
     setup = setup or load_setup()
     plan = load_layout(layout)
-    medication = load_protocol(protocol_file("medication"), plan)
     scenario = script or setup.episode.get("script")
     options = home_options or manipulation_options()
     wall0 = time.perf_counter()
@@ -291,10 +291,14 @@ def run_ramcip(*, seed: int = 0, profile: str = "middle", script: str | None = N
         box = setup.pill_box_for(scenario)
         home.place_object("pill_box", at=tuple(box["at"]), on=box["surface"])
         if decider == "pomdp":
+            medication = load_protocol(protocol_file("medication"), plan)
             protocol = replace(medication, name="ramcip", bindings=setup.bindings)
             chosen = _pomdp_decider(profile, tasks, events)
         else:
-            protocol, chosen = medication, None
+            from carebook.executive.ramcip_plan import RamcipPlanDecider, ramcip_protocol
+
+            protocol = ramcip_protocol(plan, landmarks=setup.bindings.landmarks)
+            chosen = RamcipPlanDecider(protocol, log=events)
         hours = float(setup.episode.get("hours", 2))
         episode = run_episode(protocol, home, decider=chosen, log=events, hours=hours,
                               on_trigger=on_trigger)
@@ -305,7 +309,7 @@ def run_ramcip(*, seed: int = 0, profile: str = "middle", script: str | None = N
         events.write("truth", medication_taken=taken, events=truth)
         box_on = home.semantic_map.where_is("pill_box").parent if home.robot.held is None else None
     episode.wall_s = time.perf_counter() - wall0
-    history = chosen.decider.history if chosen is not None else []
+    history = chosen.decider.history if decider == "pomdp" else []
     result = RamcipResult(seed, profile, scenario, decider, episode, taken, truth,
                           [s.action for s in history], [s.observation for s in history],
                           [b["p_taken"] for b in events.of("belief")], list(history), box_on,

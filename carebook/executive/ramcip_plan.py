@@ -32,7 +32,7 @@ import yaml
 from carebook.executive.decider import PlanTreeDecider
 from carebook.executive.protocol import CareProtocol, ProtocolError, load_protocol, protocol_file
 from carebook.planner import PlannerOptions
-from carebook.tasks.contract import Outcome, Situation, TaskCall, Verdict
+from carebook.tasks.contract import Concluding, Outcome, Situation, TaskCall, Verdict
 from carebook.tasks.log import EpisodeLog
 
 #: The plan tree's answers to "has the person taken the medication?".
@@ -105,7 +105,7 @@ def verdict_rules(protocol: CareProtocol) -> dict[str, tuple[str, ...]]:
     return out
 
 
-class RamcipPlanDecider:
+class RamcipPlanDecider(Concluding):
     """The plan tree of ``pddl/ramcip`` with a medication verdict (module docstring).
 
     Parameters
@@ -162,14 +162,6 @@ class RamcipPlanDecider:
         self.tree.observe(outcome)
         self._settle()
 
-    @property
-    def done(self) -> bool:
-        return self._verdict is not None
-
-    @property
-    def verdict(self) -> Verdict | None:
-        return self._verdict
-
     # figures the executive reads off a decider
     @property
     def replans(self) -> int:
@@ -222,40 +214,12 @@ def run_ramcip_plan(*, seed: int = 0, profile: str = "middle", script: str | Non
                     log: str | os.PathLike[str] | None = None, on_trigger: Any = None):
     """One RAMCIP evening on the robot driven by ``pddl/ramcip``'s plan tree.
 
-    The home is set up as :func:`carebook.executive.ramcip.run_ramcip` sets it up for the
-    POMDP (the episode file's start, pill box and bindings; ``script`` as there), so the
-    two deciders meet the same seeded evening; the verdict is scored against the person's
-    log.  Returns a :class:`~carebook.executive.ramcip.RamcipResult` (decider ``plan``).
+    :func:`carebook.executive.ramcip.run_ramcip` with ``decider="plan"``: the home is set
+    up as for the POMDP (the episode file's start, pill box and bindings; ``script`` as
+    there), so the two deciders meet the same seeded evening, and the verdict is scored
+    against the person's log.  Returns a :class:`~carebook.executive.ramcip.RamcipResult`.
     """
-    import time
-    from pathlib import Path
+    from carebook.executive.ramcip import run_ramcip
 
-    from carebook.executive.episode import run_episode
-    from carebook.executive.ramcip import RamcipResult, load_setup
-    from carebook.executive.runner import ROUTINE
-    from carebook.home import Home, load_layout
-    from carebook.skills.manipulation.arm_control import manipulation_options
-
-    setup = load_setup()
-    plan_of_home = load_layout(layout)
-    protocol = ramcip_protocol(plan_of_home, landmarks=setup.bindings.landmarks)
-    scenario = script or setup.episode.get("script")
-    wall0 = time.perf_counter()
-    with Home(plan_of_home, seed=seed, start=start or setup.episode.get("start", "19:55"),
-              behaviour=profile, script=None if scenario in (None, ROUTINE) else scenario,
-              options=manipulation_options()) as home:
-        events = EpisodeLog(lambda: home.clock.now)
-        box = setup.pill_box_for(scenario)
-        home.place_object("pill_box", at=tuple(box["at"]), on=box["surface"])
-        episode = run_episode(protocol, home, decider=RamcipPlanDecider(protocol, log=events),
-                              log=events, hours=float(setup.episode.get("hours", 2)),
-                              on_trigger=on_trigger)
-        truth = [{"t": round(e.time, 3), "what": e.what, "detail": e.detail}
-                 for e in home.person.log
-                 if e.what in ("took_medication", "forgot_medication", "could_not_find_pill_box")]
-        taken = any(e["what"] == "took_medication" for e in truth)
-        events.write("truth", medication_taken=taken, events=truth)
-    episode.wall_s = time.perf_counter() - wall0
-    if log is not None:
-        events.save(Path(log))
-    return RamcipResult(seed, profile, scenario, "plan", episode, taken, truth)
+    return run_ramcip(seed=seed, profile=profile, script=script, decider="plan",
+                      layout=layout, start=start, log=log, on_trigger=on_trigger)

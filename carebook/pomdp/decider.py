@@ -30,7 +30,7 @@ from carebook.pomdp.tables import (
     stage_marginal,
 )
 from carebook.pomdp.task_planner import INTERNAL_ERROR, TaskPlanner
-from carebook.tasks.contract import Outcome, Situation, TaskCall, Verdict
+from carebook.tasks.contract import Concluding, Outcome, Situation, TaskCall, Verdict
 
 #: The verdicts of the POMDP decider (carebook.tasks.contract.Verdict.kind).
 VERDICTS = ("medication_taken", "medication_not_taken")
@@ -53,7 +53,7 @@ class DecisionStep:
     diagnostics: bool = False  # the task reported an internal error
 
 
-class POMDPDecider:
+class POMDPDecider(Concluding):
     """RAMCIP's POMDP as a :class:`~carebook.tasks.contract.Decider`.
 
     Parameters
@@ -141,14 +141,6 @@ class POMDPDecider:
         elif len(self.history) >= self.max_steps:
             self._finish(f"stopped after {self.max_steps} actions without returning to "
                          "monitoring")
-
-    @property
-    def done(self) -> bool:
-        return self._verdict is not None
-
-    @property
-    def verdict(self) -> Verdict | None:
-        return self._verdict
 
     # -- helpers ---------------------------------------------------------------------
     @property

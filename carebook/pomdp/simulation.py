@@ -27,7 +27,7 @@ from carebook.pomdp.model import (
     script_action,
 )
 from carebook.pomdp.task_planner import TaskPlanner
-from carebook.tasks.contract import Decider, Outcome, Situation, TaskCall, Verdict
+from carebook.tasks.contract import Concluding, Decider, Outcome, Situation, TaskCall, Verdict
 
 #: The medication time the episodes start at, [s] since midnight (20:00).
 MEDICATION_TIME = 20 * 3600.0
@@ -137,7 +137,7 @@ def run_episode(decider: Decider, model: RamcipModel, seed: int, *,
                          stages)
 
 
-class ScriptDecider:
+class ScriptDecider(Concluding):
     """The fixed-script baseline: Table 1 in order, observations taken at face value.
 
     It tracks its stage by believing each report (``w1`` moves on, ``w2`` retries),
@@ -191,14 +191,6 @@ class ScriptDecider:
             self.stage, self.failures = spec.moves[self.stage], 0
         else:
             self.failures += 1
-
-    @property
-    def done(self) -> bool:
-        return self._verdict is not None
-
-    @property
-    def verdict(self) -> Verdict | None:
-        return self._verdict
 
 
 def accuracy(results: list[EpisodeResult]) -> float:

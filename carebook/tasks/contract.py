@@ -115,3 +115,18 @@ class Decider(Protocol):
     @property
     def verdict(self) -> Verdict | None:
         """How the episode ended, once :attr:`done`."""
+
+
+class Concluding:
+    """The ``done`` / ``verdict`` half of :class:`Decider` for a decider that keeps its
+    verdict in ``_verdict`` (``None`` until the episode has one)."""
+
+    _verdict: Verdict | None = None
+
+    @property
+    def done(self) -> bool:
+        return self._verdict is not None
+
+    @property
+    def verdict(self) -> Verdict | None:
+        return self._verdict

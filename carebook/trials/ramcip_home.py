@@ -7,7 +7,7 @@ tasks (:mod:`carebook.tasks.ramcip`) — navigation, grasping, perception on pyb
 and the verdict is scored against the person's log, as in
 :mod:`carebook.trials.episodes`.  ``pomdp`` runs :func:`carebook.executive.ramcip.
 run_ramcip`; ``plan`` runs the plan tree of ``pddl/ramcip`` on the same home set-up
-(:func:`carebook.executive.ramcip_plan.run_ramcip_plan`).  The
+(``decider="plan"``).  The
 skills fail on their own here, so the fault file's per-call kinds do not apply; its hub
 faults (dropout, stuck) are injected when the trigger fires.  An incorrect episode is
 attributed to Table 3's category of its first failed step.
@@ -49,21 +49,14 @@ def run_home_spec(spec: EpisodeSpec) -> EpisodeRecord:
     def inject(home) -> None:
         drawn.extend(inject_hub_faults(home, spec.faults, spec.seed))
 
-    if spec.decider == "pomdp":
-        from carebook.executive.ramcip import run_ramcip
-
-        result = run_ramcip(seed=spec.seed, profile=spec.profile, script="routine",
-                            on_trigger=inject)
-        episode, taken = result.episode, result.taken
-    elif spec.decider == "plan":
-        from carebook.executive.ramcip_plan import run_ramcip_plan
-
-        result = run_ramcip_plan(seed=spec.seed, profile=spec.profile, script="routine",
-                                 on_trigger=inject)
-        episode, taken = result.episode, result.taken
-    else:
+    if spec.decider not in ("pomdp", "plan"):
         raise ValueError(f"--world home runs the pomdp or the plan decider, not "
                          f"{spec.decider!r}")
+    from carebook.executive.ramcip import run_ramcip
+
+    result = run_ramcip(seed=spec.seed, profile=spec.profile, script="routine",
+                        decider=spec.decider, on_trigger=inject)
+    episode, taken = result.episode, result.taken
     return _record(spec, episode, taken, drawn)
 
 

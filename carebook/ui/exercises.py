@@ -34,6 +34,7 @@ REFERENCE: dict[str, Any] = {
     "07.missing_triplet": None,  # read from the report (see the check)
     "08.first_action": "Perc1",
     "09.top_category": None,  # read from the trial (see the check)
+    "10.second_door": "hall_kitchen",
 }
 UNANSWERED = "Write your answer in `answer` above, then run this cell again."
 
@@ -220,6 +221,45 @@ def check_blocked_door(door_name: str, answer: str | None, doors) -> Feedback:
             f"{name} stayed open; look at where the red crosses are in the pictures")
 
     return _grade("05.blocked_door", answer, judge, f"{door_name} was blocked.", door_name)
+
+
+# -- 10 doors and parking ----------------------------------------------------------------
+def _connected(layout, start: str, goal: str, shut: set[str]) -> bool:
+    """Whether ``goal`` can be reached from room ``start`` through interior doors not in
+    ``shut`` (a breadth-first walk over the rooms)."""
+    seen, frontier = {start}, [start]
+    while frontier:
+        room = frontier.pop()
+        for door in layout.doors.values():
+            if door.exterior or door.name in shut or room not in door.between:
+                continue
+            other = door.between[1] if door.between[0] == room else door.between[0]
+            if other not in seen:
+                seen.add(other)
+                frontier.append(other)
+    return goal in seen
+
+
+def check_second_door(layout, shut: str, start: str, goal: str,
+                      answer: str | None) -> Feedback:
+    """With door ``shut`` closed the robot drove round from room ``start`` to ``goal``:
+    which second door, shut too, leaves it no way at all (``door_shut``)?"""
+    def judge(name: str) -> str | None:
+        doors = layout.doors
+        if name not in doors:
+            return f"there is no door {name!r}; the home's doors are {', '.join(doors)}"
+        if name == shut:
+            return f"{name} is the door already shut; name a second one"
+        if doors[name].exterior:
+            return f"{name} leads outside: the way round from the {start} stays inside"
+        if _connected(layout, start, goal, {shut, name}):
+            return (f"with {shut} and {name} shut there is still a way from the {start} to "
+                    f"the {goal}; look at the rooms the robot drove through")
+        return None
+
+    return _grade("10.second_door", answer, judge,
+                  "right: with both doors shut the robot has no way round and reports "
+                  "the door shut.")
 
 
 # -- 06 manipulation -------------------------------------------------------------------------
