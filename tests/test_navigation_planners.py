@@ -167,3 +167,59 @@ def test_dstar_lite_key_heuristic_bounds_the_cells_expanded_on_an_open_floor(sta
     planner.update_costs([post, *around[around >= 0].tolist()], INF)
     repaired = planner.plan()
     assert repaired.cost == astar(graph, first.cells[3], graph.cell_id(*goal)).cost
+
+
+def read_out(graph: GridGraph, g: list[float], start: int, goal: int) -> list[int]:
+    """The path D* Lite's ``g`` values give, read afresh: from ``start`` always the first
+    neighbour with the least ``c + g`` (the reference for the planner's reused steps)."""
+    cells = [start]
+    while cells[-1] != goal:
+        values = [c + g[v] for v, c in zip(graph.neighbours[cells[-1]],
+                                           graph.edge_cost[cells[-1]], strict=True)]
+        cells.append(graph.neighbours[cells[-1]][values.index(min(values))])
+        assert len(cells) <= graph.size
+    return cells
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 10_000))
+def test_long_repair_sequences_with_blobs_on_the_path_equal_astar(seed: int):
+    """A raise wave leaves cells whose ``rhs`` is only a bound (lazy rhs) in the queue;
+    later changes (blobs that come and go) and robot moves — onto such cells too — must
+    still give A*'s cost, and the path read off with reused steps must be the one a fresh
+    read-out of ``g`` gives."""
+    size = 26
+    graph = GridGraph(random_grid(seed, size, 0.08))
+    rng = np.random.default_rng(seed)
+    start, goal = free_cells(graph, rng, 2)
+    planner = DStarLite(graph, start, goal)
+    path = planner.plan()
+    blobs: list[list[int]] = []
+    for _ in range(30):
+        bounds = [c for c in range(graph.size) if planner.dirty[c]]
+        if bounds and rng.random() < 0.5:  # the robot is put down (or localised anew) on
+            planner.move_to(bounds[int(rng.integers(len(bounds)))])  # a cell left a bound
+        elif path is not None and len(path.cells) > 2:
+            planner.move_to(path.cells[int(rng.integers(0, min(4, len(path.cells) - 1)))])
+        if blobs and rng.random() < 0.35:  # a blob goes away again (costs get cheaper)
+            cells = blobs.pop(int(rng.integers(len(blobs))))
+            costs = rng.uniform(1.0, 3.0, len(cells))
+        else:  # a blob appears on the path ahead (or anywhere when there is none)
+            centre = (path.cells[int(rng.integers(len(path.cells)))] if path is not None
+                      else int(rng.integers(graph.size)))
+            around = graph.neighbour_ids(np.array([centre])).ravel()
+            cells = [c for c in [centre, *around.tolist()] if c >= 0]
+            blobs.append(cells)
+            costs = np.full(len(cells), INF)
+        keep = [i for i, c in enumerate(cells)
+                if c not in (planner.s_start, goal) or costs[i] < INF]
+        planner.update_costs([cells[i] for i in keep], np.asarray(costs)[keep])
+        path = planner.plan()
+        reference = astar(graph, planner.s_start, goal)
+        if reference is None:
+            assert path is None
+            continue
+        assert path is not None
+        assert path.cost == reference.cost
+        assert graph.path_cost(path.cells) == path.cost
+        assert path.cells == read_out(graph, planner.g, planner.s_start, goal)

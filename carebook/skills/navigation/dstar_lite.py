@@ -19,7 +19,9 @@ because the graph is undirected.
 from __future__ import annotations
 
 import heapq
+import itertools
 from collections.abc import Iterable
+from operator import add
 
 import numpy as np
 
@@ -67,6 +69,15 @@ class DStarLite:
         self.km = 0.0
         self.g: list[float] = [INF] * n
         self.rhs: list[float] = [INF] * n
+        #: 1 where ``rhs`` is only a lower bound, to be recomputed (lazy rhs, see
+        #: :meth:`compute_shortest_path`); such a vertex is always queued.
+        self.dirty = bytearray(n)
+        self._dirty_np = np.frombuffer(self.dirty, dtype=np.uint8)  # the same bytes
+        # what extract_path may reuse: the last path's steps, and since it was read the
+        # vertices whose g changed and the cells whose edges changed
+        self._steps: dict[int, int] = {}
+        self._g_changed: list[int] = []
+        self._rows_changed: set[int] = set()
         self.rhs[self.s_goal] = 0.0
         self._insert(self.s_goal, self.calculate_key(self.s_goal))
 
@@ -92,56 +103,90 @@ class DStarLite:
     def compute_shortest_path(self) -> None:
         """``ComputeShortestPath()``: expand until ``s_start`` is locally consistent.
 
-        The loop is the paper's, with the queue operations written out and the hot
-        ``update_vertex`` calls inlined.  A predecessor whose ``rhs`` does not change is
-        left alone: its ``UpdateVertex`` would only refresh a key that is still a lower
-        bound, and a key found out of date at the top of U is refreshed anyway
-        (``k_old < k_new``).  For the same reason a vertex whose key *rises* while it is
-        queued (a predecessor of a raised vertex) keeps its entry instead of getting a
-        second one: a raise wave would otherwise leave several stale entries per vertex.
+        The loop is the paper's optimized one (their Figure 4), with the queue operations
+        written out and ``calculate_key`` / ``update_vertex`` inlined (the same formula as
+        :meth:`calculate_key`; a call per key was a third of a repair).  Two more savings
+        of work that cannot change the result:
+
+        * a predecessor whose ``rhs`` does not change is left alone, and a vertex whose key
+          *rises* while it is queued keeps its entry: a queued key only has to be a lower
+          bound, because a key found out of date at the top of U is refreshed there
+          (``k_old < k_new``, the paper's U.Update);
+        * **lazy rhs** in the raise wave: when ``g(u)`` rises to ∞, a predecessor ``s``
+          whose ``rhs`` came through ``u`` is not recomputed at once (``min`` over its
+          eight successors), only marked ``dirty`` — its stored ``rhs`` is then a lower
+          bound of the true one, and its key a lower bound too — and recomputed once
+          when it reaches the top of U.  In a raise wave most cells lose their support
+          several times (on the apartment's blobs ~4 recomputations per cell, three of
+          them wasted).  A lowered neighbour that beats the bound sets ``rhs`` exactly
+          (``min(old, new) = new``); ``s_start``'s ``rhs`` is always kept exact, since
+          the stopping test reads it.
+
+        The loops over a vertex's eight moves use ``zip`` without ``strict=`` (the rows of
+        :class:`GridGraph` are always eight long): the keyword costs about as much as the
+        loop's body.
         """
         U, queued, g, rhs = self.U, self.queued, self.g, self.rhs  # noqa: N806 (paper's U)
-        neighbours, edge_cost = self.graph.neighbours, self.graph.edge_cost
+        dirty = self.dirty
+        graph = self.graph
+        neighbours, edge_cost = graph.neighbours, graph.edge_cost
+        rows, cols, octile = graph.rows, graph.cols, graph.octile
         km, start, goal = self.km, self.s_start, self.s_goal
-        key = self.calculate_key  # every key of the search is calculate_key's
+        r0, c0 = rows[start], cols[start]  # h(s_start, s) = octile[|Δrow|][|Δcol|]
+        g_of = g.__getitem__
         heappush, heappop, heapreplace = heapq.heappush, heapq.heappop, heapq.heapreplace
+        if dirty[start]:  # the robot moved onto a cell left dirty by the last search
+            self._make_exact(start)
         expanded = rekeyed = 0
         trace = self.trace
+        g_changed = self._g_changed.append
         while U:
             top = U[0]
             u = top[2]
             if queued[u] is not top:  # a stale entry: lazily deleted
                 heappop(U)
                 continue
+            k_old = top[0]
             g_start, rhs_start = g[start], rhs[start]
             m = g_start if g_start < rhs_start else rhs_start
-            if not (top[0] < m + km or (top[0] == m + km and top[1] < m)) and (
+            if not (k_old < m + km or (k_old == m + km and top[1] < m)) and (
                 rhs_start <= g_start
             ):
                 break  # U.TopKey() >= CalculateKey(s_start) and s_start consistent
+            if dirty[u]:  # its rhs is a lower bound: make it exact first
+                dirty[u] = 0
+                rhs[u] = min(map(add, edge_cost[u], map(g_of, neighbours[u])))
+                if g[u] == rhs[u]:  # consistent after all: U.Remove(u)
+                    queued[u] = None
+                    heappop(U)
+                    continue
             g_u, rhs_u = g[u], rhs[u]
-            k_new = key(u)
-            if (top[0], top[1]) < k_new:  # k_old < k_new: U.Update(u, k_new)
-                entry = (k_new[0], k_new[1], u)
+            m = g_u if g_u < rhs_u else rhs_u
+            k1 = m + octile[abs(rows[u] - r0)][abs(cols[u] - c0)] + km  # CalculateKey(u)
+            if k_old < k1 or (k_old == k1 and top[1] < m):  # k_old < k_new: U.Update
+                entry = (k1, m, u)
                 queued[u] = entry
                 heapreplace(U, entry)
                 rekeyed += 1
                 continue
             expanded += 1
+            g_changed(u)
             if trace is not None:
                 trace.append(u)
             if g_u > rhs_u:  # locally overconsistent: settle g(u) = rhs(u)
                 g[u] = rhs_u
                 queued[u] = None
                 heappop(U)
-                for s, c in zip(neighbours[u], edge_cost[u], strict=True):
+                for s, c in zip(neighbours[u], edge_cost[u]):  # noqa: B905 (see docstring)
                     candidate = c + rhs_u  # c(s, u) + g(u); never improves rhs(goal) = 0
-                    if candidate < rhs[s]:
+                    if candidate < rhs[s]:  # (exact even if s was dirty: see above)
                         rhs[s] = candidate
+                        dirty[s] = 0
                         g_s = g[s]
                         if g_s != candidate:  # UpdateVertex(s), inlined
-                            k1, k2 = key(s)
-                            entry = (k1, k2, s)
+                            m = g_s if g_s < candidate else candidate
+                            entry = (m + octile[abs(rows[s] - r0)][abs(cols[s] - c0)] + km,
+                                     m, s)
                             queued[s] = entry
                             heappush(U, entry)
                         else:
@@ -149,42 +194,48 @@ class DStarLite:
             else:  # locally underconsistent: g(u) = ∞ and repair its predecessors
                 g_old = g_u
                 g[u] = INF
-                for s, c in zip(neighbours[u], edge_cost[u], strict=True):
-                    if c == INF:
+                for s, c in zip(neighbours[u], edge_cost[u]):  # noqa: B905 (see docstring)
+                    if rhs[s] != c + g_old or c == INF or s == goal or dirty[s]:
+                        continue  # rhs(s) did not come through u (or is redone anyway)
+                    if s == start:
+                        self._make_exact(s)
                         continue
-                    if rhs[s] != c + g_old or s == goal:
-                        continue  # rhs(s) did not come through u: UpdateVertex(s) is a no-op
-                    # rhs(s) = min_{s' ∈ Succ(s)} (c(s, s') + g(s')), inlined
-                    rhs_s = INF
-                    for s2, c2 in zip(neighbours[s], edge_cost[s], strict=True):
-                        value = c2 + g[s2]
-                        if value < rhs_s:
-                            rhs_s = value
-                    rhs[s] = rhs_s
-                    g_s = g[s]
-                    if g_s != rhs_s:  # UpdateVertex(s), inlined
-                        k1, k2 = key(s)
-                        q = queued[s]
-                        if q is not None and (q[0] < k1 or (q[0] == k1 and q[1] <= k2)):
-                            continue  # its queued key is still a lower bound: kept (see above)
-                        entry = (k1, k2, s)
+                    dirty[s] = 1  # rhs(s) is now a lower bound, its queued key too
+                    if queued[s] is None:
+                        m = g[s] if g[s] < rhs[s] else rhs[s]
+                        entry = (m + octile[abs(rows[s] - r0)][abs(cols[s] - c0)] + km, m, s)
                         queued[s] = entry
                         heappush(U, entry)
-                    else:
-                        queued[s] = None
                 # s = u: rhs(u) does not depend on g(u) (no self-loops); u is still U's
                 # top, so its entry is replaced in place (or dropped: g = rhs = ∞)
-                rhs_u = rhs[u]
                 if rhs_u == INF:
                     queued[u] = None
                     heappop(U)
                 else:
-                    k1, k2 = key(u)
-                    entry = (k1, k2, u)
+                    entry = (rhs_u + octile[abs(rows[u] - r0)][abs(cols[u] - c0)] + km,
+                             rhs_u, u)
                     queued[u] = entry
                     heapreplace(U, entry)
         self.expanded += expanded
         self.rekeyed += rekeyed
+
+    def _make_exact(self, s: int) -> None:
+        """``rhs(s) = min_{s' ∈ Succ(s)} (c(s, s') + g(s'))`` now, then UpdateVertex(s)
+        (a queued key that is still a lower bound is kept)."""
+        g, rhs = self.g, self.rhs
+        self.dirty[s] = 0
+        if s == self.s_goal:
+            return
+        graph = self.graph
+        value = min(map(add, graph.edge_cost[s], map(g.__getitem__, graph.neighbours[s])))
+        rhs[s] = value
+        if g[s] == value:
+            self.queued[s] = None
+            return
+        k1, k2 = self.calculate_key(s)
+        q = self.queued[s]
+        if q is None or not (q[0] < k1 or (q[0] == k1 and q[1] <= k2)):
+            self._insert(s, (k1, k2))
 
     def _insert(self, s: int, key: Key) -> None:
         entry = (key[0], key[1], s)
@@ -227,24 +278,33 @@ class DStarLite:
         v = self.graph.neighbour_ids(u).ravel().tolist()
         g_v = np.fromiter(map(g.__getitem__, v), float, count=len(v)).reshape(-1, 8)
         rhs_u = np.fromiter(map(rhs.__getitem__, u.tolist()), float, count=u.size)
-        for s in changes.cells[isolated].tolist():
+        self._rows_changed.update(changes.cells.tolist())
+        cut_off = changes.cells[isolated].tolist()
+        self._g_changed.extend(cut_off)
+        for s in cut_off:
             g[s] = rhs[s] = INF
             queued[s] = None
         through_new = new + g_v  # c_new(u, v) + g(v)
-        lost_best = np.any((new > old) & (old + g_v == rhs_u[:, None]), axis=1)
+        recompute = self._dirty_np[u] != 0  # a lower bound (lazy rhs): recomputed, queued
+        recompute |= ((new > old) & (old + g_v == rhs_u[:, None])).any(axis=1)  # lost best
         best_cheaper = np.where(new < old, through_new, INF).min(axis=1)
-        rhs_new = np.where(lost_best, through_new.min(axis=1), np.minimum(rhs_u, best_cheaper))
+        rhs_new = np.where(recompute, through_new.min(axis=1), np.minimum(rhs_u, best_cheaper))
         rhs_new[u == self.s_goal] = 0.0
-        moved = np.flatnonzero(rhs_new != rhs_u)
+        self._dirty_np[changes.cells] = 0
+        moved = np.flatnonzero((rhs_new != rhs_u) | recompute)
+        rows, cols, octile = self.graph.rows, self.graph.cols, self.graph.octile
+        r0, c0, km = rows[self.s_start], cols[self.s_start], self.km
         for s, value in zip(u[moved].tolist(), rhs_new[moved].tolist(), strict=True):
             rhs[s] = value
-            if g[s] != value:  # UpdateVertex(s), inlined
-                queued[s] = None  # drop the old entry before pushing the fresh key
-                self._insert(s, self.calculate_key(s))
+            g_s = g[s]
+            if g_s != value:  # UpdateVertex(s), inlined: a fresh key
+                m = g_s if g_s < value else value
+                entry = (m + octile[abs(rows[s] - r0)][abs(cols[s] - c0)] + km, m, s)
+                queued[s] = entry
+                heapq.heappush(self.U, entry)
             else:
                 queued[s] = None
-        dearer, cheaper = changes.new > changes.old, changes.new < changes.old
-        return int(np.count_nonzero(dearer | cheaper))
+        return int(np.count_nonzero(changes.new != changes.old))
 
     def _rebase(self) -> None:
         """``km = km + h(s_last, s_start); s_last = s_start``."""
@@ -267,17 +327,32 @@ class DStarLite:
         return GridPath(self.extract_path(), self.rhs[self.s_start], self.expanded)
 
     def extract_path(self) -> list[int]:
-        """Follow ``argmin_{s'} (c(s, s') + g(s'))`` from ``s_start`` to ``s_goal``."""
+        """Follow ``argmin_{s'} (c(s, s') + g(s'))`` from ``s_start`` to ``s_goal``.
+
+        The step out of a cell depends only on its edge costs and its neighbours' ``g``;
+        where neither changed since the last read-out (no neighbour expanded, its row of
+        edges not updated) the step is that path's, taken without the ``argmin``.  Ties
+        therefore break as a full read-out would break them: the path is the same.
+        """
         g, neighbours, edge_cost = self.g, self.graph.neighbours, self.graph.edge_cost
-        s, path = self.s_start, [self.s_start]
-        while s != self.s_goal:
-            best, best_value = -1, INF
-            for v, c in zip(neighbours[s], edge_cost[s], strict=True):
-                value = c + g[v]
-                if value < best_value:
-                    best, best_value = v, value
-            if best < 0 or len(path) > self.graph.size:
+        moved, rows, before = set(self._g_changed), self._rows_changed, self._steps
+        self._g_changed.clear()
+        s, goal, limit = self.s_start, self.s_goal, self.graph.size
+        path = [s]
+        while s != goal:
+            best = before.get(s, -1)
+            if best < 0 or s in rows or not moved.isdisjoint(neighbours[s]):
+                best, best_value = -1, INF
+                for v, c in zip(neighbours[s], edge_cost[s]):  # noqa: B905 (8 and 8)
+                    value = c + g[v]
+                    if value < best_value:  # (the first of equals)
+                        best, best_value = v, value
+                if best < 0:
+                    raise RuntimeError("D* Lite: g values do not lead to the goal")
+            if len(path) > limit:
                 raise RuntimeError("D* Lite: g values do not lead to the goal")
             s = best
             path.append(s)
+        self._steps = dict(itertools.pairwise(path))
+        rows.clear()
         return path

@@ -43,6 +43,21 @@ _DC = np.array([dc for _, dc in MOVES])
 _STEP = np.where((_DR != 0) & (_DC != 0), DIAGONAL, ORTHOGONAL)
 
 
+_BLOCKED_ROW: list[float] = [INF] * len(MOVES)  #: every move blocked (shared, never changed)
+
+
+def _around(cols: int) -> np.ndarray:
+    """Offsets in the flat padded grid (``cols + 2`` wide) of what a move out of a cell
+    reads: the cell, the eight end cells, then for each move the cell at ``(dr, 0)`` and
+    the cell at ``(0, dc)`` (the two it brushes past)."""
+    width = cols + 2
+    return np.r_[0, _DR * width + _DC, _DR * width, _DC]
+
+
+def _no_changes() -> EdgeChanges:
+    return EdgeChanges(np.zeros(0, np.int64), np.zeros((0, 8)), np.zeros((0, 8)))
+
+
 @contextlib.contextmanager
 def _collector_paused() -> Iterator[None]:
     """Pause Python's cyclic garbage collector while the adjacency lists are made.
@@ -105,8 +120,12 @@ class GridGraph:
         self.resolution = float(resolution)
         self.size = cost.size
         self._cost = np.pad(cost, 1, constant_values=INF)  # padded: no bounds checks
+        self._cost_flat = self._cost.reshape(-1)  # a view: the same cells, flat
         rows, cols = np.divmod(np.arange(self.size), self.shape[1])
         self._rows_np, self._cols_np = rows, cols
+        self._padded_id = (rows + 1) * (self.shape[1] + 2) + cols + 1  # id in _cost_flat
+        self._around = _around(self.shape[1])
+        self._mark = np.zeros(self.size + 1, dtype=bool)  # scratch of set_costs, + a pad
         #: Row and column of every cell id (lists, for the planners' inner loops).
         self.rows: list[int] = rows.tolist()
         self.cols: list[int] = cols.tolist()
@@ -145,16 +164,18 @@ class GridGraph:
         """True when the cell can be entered."""
         return math.isfinite(self.cell_cost(cell))
 
-    def _edge_costs(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
-        """Costs of the eight moves out of each ``(rows[i], cols[i])``, shape ``(n, 8)``.
+    def _edge_costs(self, cells: np.ndarray) -> np.ndarray:
+        """Costs of the eight moves out of each of ``cells``, shape ``(n, 8)``.
 
         A move is blocked when its end cell or, for a diagonal, either cell it brushes
         past is an obstacle (for an orthogonal move those two cells are its own ends).
+        One gather from the flat padded grid at fixed offsets (a few small numpy calls:
+        this runs on every change the robot senses).
         """
-        pad, r, c = self._cost, rows[:, None] + 1, cols[:, None] + 1
-        there = pad[r + _DR, c + _DC]
-        out = np.rint(_STEP * (pad[r, c] + there) / 2.0)
-        out[np.isinf(pad[r + _DR, c]) | np.isinf(pad[r, c + _DC])] = INF
+        near = self._cost_flat[self._padded_id[cells][:, None] + self._around]
+        # (n, 25): the cell, its eight end cells, then the rows and the columns brushed
+        out = np.rint(_STEP * (near[:, :1] + near[:, 1:9]) / 2.0)  # [:, :1]: the cell itself
+        out[np.isinf(near[:, 9:17]) | np.isinf(near[:, 17:])] = INF
         return out
 
     def _all_edge_costs(self) -> np.ndarray:
@@ -179,32 +200,43 @@ class GridGraph:
         its eight neighbours, and only those are recomputed.  The result lets D* Lite
         visit exactly the directed edges whose cost changed.
         """
-        cells = np.asarray(list(cells) if not isinstance(cells, np.ndarray) else cells)
-        cells = cells.astype(np.int64).reshape(-1)
-        none = EdgeChanges(np.zeros(0, np.int64), np.zeros((0, 8)), np.zeros((0, 8)))
+        cells = np.asarray(cells if isinstance(cells, np.ndarray) else list(cells),
+                           dtype=np.int64).reshape(-1)
         if cells.size == 0:
-            return none
-        new = np.broadcast_to(np.asarray(costs, dtype=float), cells.shape)
-        if np.any(new < 1.0):
+            return _no_changes()
+        new = np.asarray(costs, dtype=float)
+        if new.shape != cells.shape:
+            new = np.broadcast_to(new, cells.shape)
+        if (new < 1.0).any():
             raise ValueError("traversal costs must be >= 1 (or inf for obstacles)")
-        r, c = self._rows_np[cells] + 1, self._cols_np[cells] + 1
-        changed = self._cost[r, c] != new
-        if not changed.any():
-            return none
-        self._cost[r[changed], c[changed]] = new[changed]
-        moved = cells[changed]
-        around = self._neighbours[moved].ravel()
-        mark = np.zeros(self.size, dtype=bool)
-        mark[moved] = True
-        mark[around[around >= 0]] = True
+        at = self._padded_id[cells]
+        changed = self._cost_flat[at] != new
+        if not changed.all():
+            if not changed.any():
+                return _no_changes()
+            cells, at, new = cells[changed], at[changed], new[changed]
+        self._cost_flat[at] = new
+        mark = self._mark  # (all False between calls)
+        mark[cells] = True
+        mark[self._neighbours[cells]] = True  # (-1, outside the grid: the pad entry)
+        mark[-1] = False
         touched = np.flatnonzero(mark)
-        fresh = self._edge_costs(self._rows_np[touched], self._cols_np[touched])
+        mark[touched] = False
+        fresh = self._edge_costs(touched)
         stale = self._edge[touched]
-        differs = np.any(fresh != stale, axis=1)
-        touched, fresh, stale = touched[differs], fresh[differs], stale[differs]
+        differs = (fresh != stale).any(axis=1)
+        if not differs.all():
+            touched, fresh, stale = touched[differs], fresh[differs], stale[differs]
         self._edge[touched] = fresh
+        # the adjacency lists: rows of a cell inside an obstacle share one list of ∞
+        # (rows are replaced, never changed in place; making 8 floats per row was most
+        # of the time of a change)
+        blocked = np.isinf(fresh).all(axis=1)
         edge_cost = self.edge_cost
-        for u, row in zip(touched.tolist(), fresh.tolist(), strict=True):
+        for u in touched[blocked].tolist():
+            edge_cost[u] = _BLOCKED_ROW
+        partial = ~blocked
+        for u, row in zip(touched[partial].tolist(), fresh[partial].tolist(), strict=True):
             edge_cost[u] = row
         changes = EdgeChanges(touched, stale, fresh)
         for callback in self._listeners:
@@ -221,8 +253,7 @@ class GridGraph:
 
     def cost_flat(self, cells: np.ndarray) -> np.ndarray:
         """Traversal costs of ``cells`` (flat ids) as an array."""
-        cells = np.asarray(cells, dtype=np.int64)
-        return self._cost[self._rows_np[cells] + 1, self._cols_np[cells] + 1]
+        return self._cost_flat[self._padded_id[np.asarray(cells, dtype=np.int64)]]
 
     def neighbour_ids(self, cells: np.ndarray) -> np.ndarray:
         """``(m, 8)`` neighbour ids of ``cells`` (``-1`` outside the grid)."""
