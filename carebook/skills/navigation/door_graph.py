@@ -79,6 +79,7 @@ class DoorGraph:
         self.gate_index = np.full(graph.size, -1, dtype=np.int64)
         self.gate_index[self.gates] = np.arange(n_gates)
         self.base_gate_cost = graph.cost_flat(self.gates)
+        self._gates_differ = False
         free = np.isfinite(graph.cost_flat(np.arange(graph.size)))
         interior = free & (self.gate_index < 0)
         labels, count = ndimage.label(interior.reshape(graph.shape), np.ones((3, 3)))
@@ -107,10 +108,14 @@ class DoorGraph:
         """Record a change of the grid (called by :meth:`GridGraph.set_costs`)."""
         if len(changes):
             self._touched[changes.cells] = True
+        self._gates_differ = self._compare_gates()
 
     def doors_changed(self) -> bool:
         """True while any gate's cost differs from when the graph was built (a door
-        closed, a person standing in a doorway)."""
+        closed, a person standing in a doorway); kept up to date by :meth:`note`."""
+        return self._gates_differ
+
+    def _compare_gates(self) -> bool:
         return bool(np.any(self.graph.cost_flat(self.gates) != self.base_gate_cost))
 
     def _refresh(self) -> bool:
