@@ -203,3 +203,49 @@ def test_dynamic_joints_stop_moving_when_they_arrive() -> None:
         q = robot.joint_positions(("turntable_joint", "elevation_joint"))
         assert q["turntable_joint"] == pytest.approx(0.5, abs=1e-2)
         assert q["elevation_joint"] == pytest.approx(0.3, abs=1e-2)
+
+
+def _drive_and_swing(home: Home, steps: int, settle_each_step: bool) -> tuple:
+    """A robot driving a circle with its arm swinging, the person walking; what the
+    world holds at the end (every body's pose, the joints, a laser scan) and the wrist's
+    reaction wrench at every step (it shows where each physics step started from)."""
+    robot, c = home.robot, home.client
+    robot.set_base_pose(1.5, 2.0, 0.0)
+    robot.drive(0.3, 0.4)
+    robot.set_joint_positions({"turntable_joint": 0.6, "elevation_joint": 0.2})
+    home.person.start("visit:sofa_seat")
+    wrenches = []
+    for i in range(steps):  # the joints hold still, then travel
+        if i == steps // 2:
+            robot.set_joint_positions({"turntable_joint": -0.6}, teleport=False)
+        home.step()
+        if settle_each_step:
+            robot.settle()  # what an eager reset after each physics step did
+        if i % 10 == 9:
+            wrenches.append(robot.wrist_wrench().tolist())
+    poses = [pb.getBasePositionAndOrientation(pb.getBodyUniqueId(i, physicsClientId=c),
+                                              physicsClientId=c)
+             for i in range(pb.getNumBodies(physicsClientId=c))]
+    return poses, robot.joint_positions(), robot.laser_scan().ranges.tolist(), wrenches
+
+
+def test_lazily_settled_joints_give_the_eager_trajectory_to_the_bit() -> None:
+    """Kinematic joints are put back after a physics step only when something looks or
+    the next step starts (:meth:`Robot.settle`): the world must be what putting them
+    back at once after every step gives, bit for bit."""
+    with Home("default", seed=3) as lazy, Home("default", seed=3) as eager:
+        assert _drive_and_swing(lazy, 240, False) == _drive_and_swing(eager, 240, True)
+
+
+def test_what_a_step_leaves_the_robot_reads_at_its_commanded_joints(home: Home) -> None:
+    """A physics step moves kinematic joints a little (motors against gravity); every
+    read of the robot sees them back where they were commanded."""
+    robot = home.robot
+    robot.set_joint_positions({"elevation_joint": 0.3, "turntable_joint": 0.7})
+    for _ in range(5):
+        home.step()
+    assert robot.joint_positions() == robot._targets
+    hand, _ = robot.link_pose("hand")
+    home.step()
+    again, _ = robot.link_pose("hand")
+    assert np.array_equal(hand, again)

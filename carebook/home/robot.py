@@ -141,6 +141,7 @@ class Robot:
         self._q = dict.fromkeys(self.joints, 0.0)
         self._joint_ids = [self.joints[n] for n in self._q]  # ``_q``'s order (batched resets)
         self._rest = [[0.0]] * len(self._joint_ids)  # zero velocity of each joint
+        self._settled = True  # kinematic joints are where ``_q`` says (see after_physics)
         self._pose = np.array(self.start, dtype=float)
         self.command = (0.0, 0.0)  # (v [m/s], omega [rad/s])
         for tip in FINGERTIPS:  # soft pads: a stiff arm can touch a table without a spike
@@ -200,7 +201,13 @@ class Robot:
         return self.command != (0.0, 0.0) or self._q != self._targets
 
     def update(self, dt: float) -> None:
-        """Move joints towards their targets and integrate the unicycle model over ``dt``."""
+        """Move joints towards their targets and integrate the unicycle model over ``dt``.
+
+        The base is placed before the joints are reset: each call moves every link's
+        collision shape, and the second finds them nearer where they go (~10 µs less a
+        step); the state both leave is the same.
+        """
+        reset = not self._settled  # the physics step must start from ``_q``
         if not self.options.dynamic_joints and self._q != self._targets:
             for name, goal in self._targets.items():
                 q = self._q[name]
@@ -208,20 +215,22 @@ class Robot:
                     step = self._speeds[name] * dt
                     self._q[name] = goal if abs(goal - q) <= step else q + math.copysign(step,
                                                                                        goal - q)
-            self._apply_kinematic()
+            reset = True
         v, w = self.command
-        if v == 0.0 and w == 0.0:
-            return
-        x, y, yaw = self._pose
-        if abs(w) < 1e-9:
-            x, y = x + v * dt * math.cos(yaw), y + v * dt * math.sin(yaw)
-        else:
-            x += v / w * (math.sin(yaw + w * dt) - math.sin(yaw))
-            y -= v / w * (math.cos(yaw + w * dt) - math.cos(yaw))
-        self.set_base_pose(x, y, yaw + w * dt)
+        if v != 0.0 or w != 0.0:
+            x, y, yaw = self._pose.tolist()  # (floats: numpy scalars are slow, same values)
+            if abs(w) < 1e-9:
+                x, y = x + v * dt * math.cos(yaw), y + v * dt * math.sin(yaw)
+            else:
+                x += v / w * (math.sin(yaw + w * dt) - math.sin(yaw))
+                y -= v / w * (math.cos(yaw + w * dt) - math.cos(yaw))
+            self.set_base_pose(x, y, yaw + w * dt)
+        if reset:
+            self._apply_kinematic()
 
     def in_collision(self, margin: float = 0.0, ignore: tuple[int, ...] = ()) -> list[int]:
         """Body ids within ``margin`` [m] of the robot, except those in ``ignore``."""
+        self.settle()
         c, hits = self.client, []
         for i in range(pb.getNumBodies(physicsClientId=c)):
             other = pb.getBodyUniqueId(i, physicsClientId=c)
@@ -233,6 +242,7 @@ class Robot:
 
     # -- joints ---------------------------------------------------------------------------
     def joint_positions(self, names: tuple[str, ...] | None = None) -> dict[str, float]:
+        self.settle()
         names = tuple(self.joints) if names is None else names
         states = pb.getJointStates(self.body, [self.joints[n] for n in names],
                                    physicsClientId=self.client)
@@ -273,7 +283,7 @@ class Robot:
         target, or has stopped short of it (held by gravity or an obstacle).
         """
         if not self.options.dynamic_joints:
-            self._apply_kinematic()
+            self._settled = False  # put back lazily: by settle(), or the next update()
             return
         pending = [n for n, goal in self._targets.items() if self._q[n] != goal]
         if not pending:
@@ -285,11 +295,26 @@ class Robot:
             stalled = abs(speed) < 1e-3 and abs(q - self._q[name]) < 1e-6
             self._q[name] = self._targets[name] if arrived or stalled else q
 
+    def settle(self) -> None:
+        """Put the kinematic joints back where a physics step moved them from.
+
+        A physics step moves kinematic joints a little (their motors against gravity);
+        they are put back at ``_q``, at rest, before anything can see them — lazily: every
+        method of the robot that reads pybullet calls this first, and :meth:`update`
+        does before the next physics step.  A step that also moves a joint then costs one
+        batched reset instead of two (putting links back is most of a reset's cost), and
+        what any reader sees is what it saw with an eager reset, to the bit.  Code that
+        queries pybullet about the robot's links directly calls this first.
+        """
+        if not self._settled:
+            self._apply_kinematic()
+
     def _apply_kinematic(self) -> None:
         """Put every joint at ``_q`` at rest, in one batched call (a per-joint
         ``resetJointState`` loop cost ~10x more and dominated a home step)."""
         pb.resetJointStatesMultiDof(self.body, self._joint_ids, [[q] for q in self._q.values()],
                                     self._rest, physicsClientId=self.client)
+        self._settled = True
 
     def _hold(self) -> None:
         ids = [self.joints[n] for n in self._targets]
@@ -304,6 +329,7 @@ class Robot:
 
         Frames are the URDF's (as pinocchio has them), not pybullet's inertial frames.
         """
+        self.settle()
         index = self.links[link]
         if index == -1:
             com = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
@@ -353,6 +379,7 @@ class Robot:
 
     def fingertip_forces(self) -> dict[str, float]:
         """Total normal contact force on each fingertip [N] (the fingertip sensors)."""
+        self.settle()
         out = {}
         for tip in FINGERTIPS:
             contacts = pb.getContactPoints(bodyA=self.body, linkIndexA=self.links[tip],
@@ -364,6 +391,7 @@ class Robot:
                  ) -> list[Contact]:
         """The robot's contact points from the last physics step, with ``other`` (a body
         id; default any body) and on ``links`` (link names; default any link)."""
+        self.settle()
         names = {i: n for n, i in self.links.items()}
         kwargs = {} if other is None else {"bodyB": other}
         out = []
@@ -379,6 +407,7 @@ class Robot:
         """Hold ``body`` rigidly where it is now, relative to ``link`` (a fixed
         constraint: how a skill keeps a grasped object once its grasp passed a
         force-closure test, where simulated finger friction alone is unreliable)."""
+        self.settle()
         c = self.client
         index = self.links[link]
         state = pb.getLinkState(self.body, index, computeForwardKinematics=True,
@@ -403,6 +432,7 @@ class Robot:
 
     def wrist_wrench(self) -> np.ndarray:
         """Reaction wrench ``(fx, fy, fz, mx, my, mz)`` at the wrist F/T sensor [N, N·m]."""
+        self.settle()
         state = pb.getJointState(self.body, self.links["wrist_ft_sensor"],
                                  physicsClientId=self.client)
         return np.array(state[2])

@@ -60,6 +60,8 @@ def _size(geometry: int, dims: tuple) -> tuple[float, ...]:
 def link_frame(home: Home, body: str, link: int) -> Frame:
     """World pose ``(position, quaternion xyzw)`` of a link's URDF frame (-1: the base)."""
     c, body_id = home.client, home.bodies[body]
+    if body_id == home.robot.body:
+        home.robot.settle()  # its kinematic joints where they are meant to be
     if link >= 0:
         state = pb.getLinkState(body_id, link, computeForwardKinematics=True,
                                 physicsClientId=c)

@@ -110,6 +110,7 @@ def record_slip(seed: int, slip: bool = True, hold: float = 1.0, after: float = 
             vz = amplitude * 2 * np.pi * freq * np.cos(2 * np.pi * freq * k * dt)
             ctl.step(np.array([0.0, 0.0, vz, 0.0, 0.0, 0.0]))
             forces.append(finger_force_magnitudes(home, body))
+            home.robot.settle()
             state = pb.getLinkState(home.robot.body, home.robot.links["hand"],
                                     physicsClientId=home.client)
             rot = np.array(pb.getMatrixFromQuaternion(state[1])).reshape(3, 3)
