@@ -72,6 +72,7 @@ class DStarLite:
         #: 1 where ``rhs`` is only a lower bound, to be recomputed (lazy rhs, see
         #: :meth:`compute_shortest_path`); such a vertex is always queued.
         self.dirty = bytearray(n)
+        self._compact_at = 1024  # len(U) at which stale entries are dropped (_compact)
         self._dirty_np = np.frombuffer(self.dirty, dtype=np.uint8)  # the same bytes
         # what extract_path may reuse: the last path's steps, and since it was read the
         # vertices whose g changed and the cells whose edges changed
@@ -306,6 +307,16 @@ class DStarLite:
                 queued[s] = None
         return int(np.count_nonzero(changes.new != changes.old))
 
+    def _compact(self) -> None:
+        """Drop U's stale entries (lazy deletion leaves them; a raise wave leaves many)
+        and re-heapify.  Done when U has doubled since the last time (amortised O(1) a
+        push); it changes no result — current entries are ordered by ``(k1, k2, s)``,
+        a total order — but every later heap operation is shallower."""
+        queued = self.queued
+        self.U = [e for e in self.U if queued[e[2]] is e]
+        heapq.heapify(self.U)
+        self._compact_at = max(2 * len(self.U), 1024)
+
     def _rebase(self) -> None:
         """``km = km + h(s_last, s_start); s_last = s_start``."""
         if self.s_start != self.s_last:
@@ -322,6 +333,8 @@ class DStarLite:
         self.expanded = self.rekeyed = 0
         self._rebase()
         self.compute_shortest_path()
+        if len(self.U) > self._compact_at:
+            self._compact()
         if self.rhs[self.s_start] == INF:
             return None
         return GridPath(self.extract_path(), self.rhs[self.s_start], self.expanded)
