@@ -75,11 +75,12 @@ class DoorAwarePlanner:
         changes = self.graph.set_costs(cells, costs)  # (the door graph listens)
         if self.doors.doors_changed() or self._holding:
             self._hold(changes)  # composed with what D* Lite has not seen yet
+            changed = int(np.count_nonzero(changes.new != changes.old))
         else:
-            self.dstar.apply_changes(changes)
+            changed = self.dstar.apply_changes(changes)
         if not self.doors.doors_changed():
             self._release()
-        return int(np.count_nonzero(changes.new != changes.old))
+        return changed
 
     def plan(self) -> GridPath | None:
         """The shortest path from the robot's cell to the goal, or ``None``."""
