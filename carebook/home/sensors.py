@@ -83,11 +83,13 @@ class MotionSensor:
         if self.value == "active" and now - self.last_motion >= self.options.motion_timeout:
             self.value = "inactive"
             changes.append((self.last_motion + self.options.motion_timeout, "inactive"))
-        if movers and any(self.sees(x, y) for x, y in movers):
-            self.last_motion = now
-            if self.value != "active":
-                self.value = "active"
-                changes.append((now, "active"))
+        for x, y in movers:  # (a loop, not any() over a generator: this runs every step)
+            if self.sees(x, y):
+                self.last_motion = now
+                if self.value != "active":
+                    self.value = "active"
+                    changes.append((now, "active"))
+                break
         return changes
 
     def next_change(self) -> float:
