@@ -34,6 +34,12 @@ def astar(graph: GridGraph, start: int, goal: int, trace: list[int] | None = Non
     -------
     GridPath or None
         Cells from start to goal, the path cost and the number of expanded cells.
+
+    Notes
+    -----
+    The loop over the eight moves uses ``zip`` without ``strict=`` (rows are always
+    eight long), as D* Lite's loops do: the keyword costs ~1 µs a call, and the baseline
+    the repairs are measured against should not pay what they do not.
     """
     h = graph.octile_from(goal)
     neighbours, edge_cost = graph.neighbours, graph.edge_cost
@@ -53,7 +59,7 @@ def astar(graph: GridGraph, start: int, goal: int, trace: list[int] | None = Non
         if u == goal:
             break
         g_u = -minus_g
-        for v, c in zip(neighbours[u], edge_cost[u], strict=True):
+        for v, c in zip(neighbours[u], edge_cost[u]):  # noqa: B905 (see below)
             candidate = g_u + c
             if candidate < g[v] and not closed[v]:
                 g[v] = candidate
