@@ -154,8 +154,9 @@ def test_graph_rejects_costs_below_one():
 def test_dstar_lite_key_heuristic_bounds_the_cells_expanded_on_an_open_floor(start, goal):
     """D* Lite's key ``min(g, rhs) + h(s_start, s) + km`` focuses its backward search on
     the robot: on an open floor it expands a few cells per cell of the path.  Without
-    the heuristic in :meth:`DStarLite.calculate_key` (every key of the search is its)
-    the search becomes Dijkstra's and expands nearly the whole floor (~1,500 cells)."""
+    the heuristic in the key (:meth:`DStarLite.calculate_key`, and the same formula
+    inlined in the search's loop) the search becomes Dijkstra's and expands nearly the
+    whole floor (~1,500 cells)."""
     graph = GridGraph(np.ones((40, 40)))
     planner = DStarLite(graph, graph.cell_id(*start), graph.cell_id(*goal))
     first = planner.plan()

@@ -14,6 +14,12 @@ surface — so U.Remove is O(1), U.Update one O(log n) push and U.Top amortised 
 The heuristic is the octile distance (consistent on the 8-connected :class:`GridGraph`),
 looked up in a table by the displacement from ``s_start``.  ``Pred(s) = Succ(s)``
 because the graph is undirected.
+
+Three savings of work keep the result the paper's, to the path: in a raise wave a cell
+that loses its support is recomputed once, when it reaches the top of U (*lazy rhs*,
+:meth:`DStarLite.compute_shortest_path`); the path read-out reuses the steps of the
+last path that no change reached (:meth:`DStarLite.extract_path`); and U's stale
+entries are dropped when it has doubled.
 """
 
 from __future__ import annotations
