@@ -65,6 +65,38 @@ def test_an_episode_where_the_person_took_the_medication(took_it):
     assert [o["task"] for o in log.of("outcome")] == [s["task"] for s in doc["steps"]]
 
 
+@pytest.fixture(scope="module")
+def forgot_it():
+    """The person forgot the 20:00 dose, ignores the reminder and dismisses the request:
+    the robot fetches, brings, asks, watches, calls the relative, puts the box back."""
+    import contextlib
+    import io
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        code = main(["run", "ramcip", "--seed", "11", "--profile", "middle", "--script",
+                     "forgets_medication_2000", "--json"])
+    assert code == 0
+    return json.loads(out.getvalue())
+
+
+@pytest.mark.slow
+def test_the_forgets_it_evening_finishes_with_the_call_and_the_box_put_back(forgot_it):
+    doc = forgot_it
+    assert doc["truth"]["medication_taken"] is False
+    assert doc["verdict"] == "medication_not_taken" and doc["belief"] < 0.5
+    assert doc["correct"] is True and doc["wrong"] is False
+    assert in_table_order(doc["actions"])
+    for action in ("Act3", "Act5", "Com2", "Perc3", "Dial1", "Act6", "Act7"):
+        assert action in doc["actions"], action
+    observed = dict(zip(doc["actions"], doc["observations"], strict=True))
+    assert observed["Dial1"] == "Dial1_w1" and observed["Act7"] == "Act7_w1"
+    assert len(doc["calls"]) == 1 and doc["calls"][0]["number"] == "+1-555-0102"
+    assert doc["pill_box"] == {"on": "kitchen_counter", "stored_on": "kitchen_counter",
+                               "returned": True}
+    assert doc["actions"][-1] == "Monitor"
+
+
 def test_episodes_are_deterministic_per_seed(took_it):
     doc, _ = took_it
     again = run_ramcip(seed=0, profile="early", script="takes_medication_2000")

@@ -7,9 +7,10 @@ top-down occupancy grid inflated by the robot's footprint
 1. chooses the parking pose for the task (:mod:`~.parking`) — next to the person, in
    front of a table or shelf, or at the charging station — trying candidates closest
    first until one has a path;
-2. plans on the static map with the door-aware planner (:mod:`~.door_planner`: D* Lite
-   while the doorways are as built, the door graph while one is blocked; no path:
-   ``goal_unreachable``);
+2. backs straight off a surface the robot docked at, when it stands in the inflated
+   zone (:mod:`~.backing_out`), then plans on the static map with the door-aware
+   planner (:mod:`~.door_planner`: D* Lite while the doorways are as built, the door
+   graph while one is blocked; no path: ``goal_unreachable``);
 3. every ``control_period`` of *simulated* time runs one DWA update towards a local goal
    a little way along the path, and every ``replan_period`` (5 Hz, §4.1.2) folds the
    laser scan into the cost map and repairs the plan from the robot's cell; an
@@ -45,6 +46,7 @@ from scipy import ndimage
 
 from carebook.home.layout import OUTSIDE
 from carebook.skills.navigation import dwa
+from carebook.skills.navigation.backing_out import BackOut, back_out
 from carebook.skills.navigation.costmap import disc_points
 from carebook.skills.navigation.door_graph import DoorGraph
 from carebook.skills.navigation.door_planner import DoorAwarePlanner
@@ -94,6 +96,7 @@ class NavigationOutcome:
     door_graph_plans: int = 0  # replans answered by the door graph (a doorway was blocked)
     doors_shut: tuple[str, ...] = ()  # doors the laser saw shut on the way (names)
     replan_log: tuple[Replan, ...] = ()  # every replan of the drive (:mod:`~.replan_log`)
+    backed_out: float = 0.0  # [m] straight drive off a surface first (:mod:`~.backing_out`)
 
     @property
     def succeeded(self) -> bool:
@@ -128,6 +131,7 @@ class Navigator:
         self._bias = (0.0, 0.0)
         self._listeners: list[Listener] = []
         self._recorder = ReplanRecorder([])
+        self._backed_out = BackOut("clear")
 
     def listen(self, callback: Listener) -> Callable[[], None]:
         """Call ``callback(event, data)`` for the replans of every drive (``nav_replan``,
@@ -247,6 +251,8 @@ class Navigator:
         self.forget_sightings()
         if not self.costmap.is_free(goal[:2]):
             return self._outcome("goal_unreachable", goal, detail="goal is in an obstacle")
+        started, origin = home.clock.now, np.array(home.robot.base_pose())
+        self._backed_out = back_out(self, o.back_out)  # docked at a surface: off it first
         planner = DoorAwarePlanner(self.graph, self.doors, self._start_cell(),
                                    self.costmap.cell_id(goal[:2]))
         path = planner.plan()
@@ -255,10 +261,10 @@ class Navigator:
             return self._outcome("goal_unreachable", goal, detail="no path in the static map")
         self._recorder = ReplanRecorder(self._listeners)
         self._record(planner, path, "start", 0)
-        t0, travelled, replans, stops = home.clock.now, 0.0, 1, 0
+        t0, travelled, replans, stops = started, self._backed_out.distance, 1, 0
         cut_since: float | None = None
         waypoints = self.costmap.cell_centre(path.cells)
-        trajectory = [np.array(home.robot.base_pose())]
+        trajectory = [origin, np.array(home.robot.base_pose())][not self._backed_out.moved:]
         velocity, next_replan = (0.0, 0.0), t0 + o.replan_period
         polygon = robot_footprint(home.robot, o.arm_ring)
         while True:
@@ -450,7 +456,8 @@ class Navigator:
                                  travelled, replans, stops, np.array(trajectory), waypoints,
                                  detail, door_graph_plans=self._door_plans,
                                  doors_shut=tuple(sorted(self._seen_shut)),
-                                 replan_log=tuple(self._recorder.replans))
+                                 replan_log=tuple(self._recorder.replans),
+                                 backed_out=self._backed_out.distance)
 
     def _outcome(self, reason: str, goal: np.ndarray, detail: str = "",
                  parking: ParkingResult | None = None) -> NavigationOutcome:

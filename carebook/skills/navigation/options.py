@@ -36,12 +36,23 @@ class LocalisationError:
 
 
 @dataclass(frozen=True)
+class BackOutOptions:
+    """How the base backs out of the inflated zone."""
+
+    speed: float = 0.1  # [m/s] straight creep, either way
+    max_distance: float = 0.6  # [m] the longest straight drive tried
+    clearance: float = 0.05  # [m] driven on past the first clear pose
+    step: float = 0.01  # [m] the sweep is checked for a clear pose this often
+
+
+@dataclass(frozen=True)
 class NavigationOptions:
     """Rates, tolerances, the final approach and the options of cost map, DWA and parking."""
 
     costmap: CostmapOptions = field(default_factory=CostmapOptions)
     dwa: DwaOptions = field(default_factory=DwaOptions)
     parking: ParkingOptions = field(default_factory=ParkingOptions)
+    back_out: BackOutOptions = field(default_factory=BackOutOptions)  # off a surface first
     control_period: float = 0.1  # [s] simulated time per DWA update
     replan_period: float = 0.2  # [s] global replanning at 5 Hz (§4.1.2)
     lookahead: float = 0.6  # [m] local goal distance along the global path
