@@ -209,6 +209,14 @@ class RamcipResult:
         return (self.verdict.kind == "medication_taken") == self.taken
 
     @property
+    def wrong(self) -> bool:
+        """The verdict says taken / not taken and the person did the other (a verdict
+        that admits it does not know is not right, but not wrong either)."""
+        if self.verdict.kind not in ("medication_taken", "medication_not_taken"):
+            return False
+        return not self.correct
+
+    @property
     def pill_box_returned(self) -> bool:
         """The pill box is back at its storage place."""
         return self.pill_box_on == self.pill_box_stored_on
@@ -218,7 +226,7 @@ class RamcipResult:
         out.update({"pipeline": "ramcip", "decider": self.decider, "seed": self.seed,
                     "profile": self.profile, "script": self.script, "belief": self.belief,
                     "truth": {"medication_taken": self.taken, "events": self.truth},
-                    "correct": self.correct, "actions": self.actions,
+                    "correct": self.correct, "wrong": self.wrong, "actions": self.actions,
                     "pill_box": {"on": self.pill_box_on, "stored_on": self.pill_box_stored_on,
                                  "returned": self.pill_box_returned},
                     "observations": self.observations,
@@ -232,10 +240,12 @@ class RamcipResult:
                                                  zip(self.actions, self.observations,
                                                      strict=True)))
         if self.belief is not None:
-            said = "yes" if self.verdict.kind == "medication_taken" else "no"
+            said = {"medication_taken": "yes", "medication_not_taken": "no"}.get(
+                self.verdict.kind, "unknown")
             lines.insert(-1, f"medication taken: {said}, belief {self.belief:.2f}")
+        judged = "right" if self.correct else "wrong" if self.wrong else "not known"
         lines.insert(-1, f"ground truth: the person {'took' if self.taken else 'did not take'} "
-                     f"the medication -- the verdict is {'right' if self.correct else 'wrong'}")
+                     f"the medication -- the verdict is {judged}")
         if self.pill_box_on is not None or self.pill_box_stored_on:
             where = (f"on the {self.pill_box_on.replace('_', ' ')}" if self.pill_box_on
                      else "in the robot's hand")

@@ -6,7 +6,10 @@ planner turns it into a task call (``next_task``); the task's outcome is the act
 observation, and the belief is updated by Eq. (10) (``observe``).  The episode ends
 when the policy sends the robot back to monitoring (``Monitor``); the verdict is the
 belief that the person took the medication — "has the user received the medication?"
-(§7) answered with a probability, not a flag.
+(§7) answered with a probability, not a flag.  An outcome whose detail says it is not
+``conclusive`` (an intake watch that began after the person had been at the table) is
+taken with a likelihood blind to the medication, and the verdict is then
+:data:`UNKNOWN`: not knowing beats being confidently wrong.
 
 The policy is the offline alpha vectors (PBVI, default) or pomdp-py's POUCT online.
 """
@@ -24,6 +27,7 @@ from carebook.pomdp.pbvi import AlphaVectors, PbviOptions, solve_pbvi
 from carebook.pomdp.tables import (
     PomdpTables,
     belief_update,
+    belief_update_blind,
     build_tables,
     p_fault,
     p_taken,
@@ -34,6 +38,9 @@ from carebook.tasks.contract import Concluding, Outcome, Situation, TaskCall, Ve
 
 #: The verdicts of the POMDP decider (carebook.tasks.contract.Verdict.kind).
 VERDICTS = ("medication_taken", "medication_not_taken")
+#: The verdict when the evidence that decides it was not there to see (an intake watch
+#: that began after the person had been at the table): the belief is still reported.
+UNKNOWN = "medication_unknown"
 
 
 @dataclass(frozen=True)
@@ -51,6 +58,7 @@ class DecisionStep:
     p_fault: float
     reason: str = ""
     diagnostics: bool = False  # the task reported an internal error
+    conclusive: bool = True  # False: the outcome said nothing about the medication
 
 
 class POMDPDecider(Concluding):
@@ -121,7 +129,9 @@ class POMDPDecider(Concluding):
         action, self._pending = self._pending, None
         index = self.task_planner.observation(action, outcome)
         a = self.tables.action_index(action)
-        self.belief = belief_update(self.tables, self.belief, a, index - 1)
+        conclusive = outcome.detail.get("conclusive", True) is not False
+        update = belief_update if conclusive else belief_update_blind
+        self.belief = update(self.tables, self.belief, a, index - 1)
         if self._agent is not None:
             act, obs = self.model.spaces.action(action), RamcipObservation(action, index)
             self._agent.update_history(act, obs)
@@ -135,7 +145,7 @@ class POMDPDecider(Concluding):
             len(self.history) + 1, action, str(self.task_planner.task_call(action)),
             outcome.symbol, f"{action}_w{index}", p_taken(self.tables, self.belief), stage,
             marginal[stage], p_fault(self.tables, self.belief), outcome.reason,
-            outcome.symbol == INTERNAL_ERROR))
+            outcome.symbol == INTERNAL_ERROR, conclusive))
         if action == "Monitor":
             self._finish(self._ending())
         elif len(self.history) >= self.max_steps:
@@ -166,8 +176,21 @@ class POMDPDecider(Concluding):
     def _finish(self, how: str) -> None:
         p = self.p_taken
         kind = VERDICTS[0] if p >= 0.5 else VERDICTS[1]
+        blind = self._unseen()
+        if blind is not None:
+            kind, how = UNKNOWN, (f"{how}; the robot does not know: {blind.action} could not "
+                                  f"tell ({blind.reason})")
         self._verdict = Verdict(kind, f"{how}; belief {p:.2f} that the medication was taken",
                                 p)
+
+    def _unseen(self) -> DecisionStep | None:
+        """The last inconclusive observation of an action, unless the same action
+        observed conclusively after it (an intake watched again, say)."""
+        last: dict[str, DecisionStep] = {}
+        for step in self.history:
+            last[step.action] = step
+        blind = [s for s in last.values() if not s.conclusive]
+        return max(blind, key=lambda s: s.step) if blind else None
 
 
 def observed_path(history: list[DecisionStep]) -> str:

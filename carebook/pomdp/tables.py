@@ -97,6 +97,35 @@ def belief_update(tables: PomdpTables, belief: np.ndarray, action: int, k: int) 
     return unnormalised / total
 
 
+def belief_update_blind(tables: PomdpTables, belief: np.ndarray, action: int,
+                        k: int) -> np.ndarray:
+    """Equation (10) for an observation that says nothing about the medication: the
+    likelihood ``O(s', a, ω)`` averaged over the medication values of each (stage,
+    fault), so the stage and the fault are still inferred and the medication is not.
+
+    For a task whose outcome is known to be uninformative about the hidden variable
+    (an intake watch that began after the person had been at the table, for instance).
+
+    Raises
+    ------
+    ImpossibleObservation
+        If ``P(ω | a, b)`` is zero.
+    """
+    likelihood = tables.O[action, :, k]
+    flat = likelihood.copy()
+    groups: dict[tuple[str, float], list[int]] = {}
+    for i, key in enumerate(zip(tables.stages, tables.fault, strict=True)):
+        groups.setdefault(key, []).append(i)
+    for members in groups.values():
+        flat[members] = likelihood[members].mean()
+    unnormalised = flat * (belief @ tables.T[action])
+    total = unnormalised.sum()
+    if total <= 0.0:
+        raise ImpossibleObservation(
+            f"{tables.action_names[action]}_w{k + 1} cannot be seen from this belief")
+    return unnormalised / total
+
+
 def p_taken(tables: PomdpTables, belief: np.ndarray) -> float:
     """The belief that the person has taken the medication."""
     return float(belief @ tables.taken)

@@ -7,7 +7,10 @@ medication, then runs the perception loop (:class:`~carebook.skills.perception.
 IntakeWatcher`) until every action/object triplet of the intake has been seen
 (``medication_taken``), or the person has walked off after starting, or the time is
 up (``medication_not_taken``).  The outcome's reason names what was seen and what is
-missing; its detail holds the figures for the episode log.
+missing; its detail holds the figures for the episode log.  A watch that saw no intake
+is *inconclusive* (``detail["conclusive"]`` false) when the tracked person came to the
+table's objects while the robot was still driving to watch: the intake may have been
+over before the watch began (:class:`UnwatchedVisits`).
 """
 
 from __future__ import annotations
@@ -29,6 +32,10 @@ TAKEN, NOT_TAKEN = "medication_taken", "medication_not_taken"
 LEFT_AFTER = 8.0  # [s] the person this long away from the surface after starting: done
 AWAY = 1.8  # [m] from the surface's centre counts as away
 POSES_TRIED = 4  # monitoring poses tried, best view first, before the watch gives up
+#: [m] the tracked person came this close to the pill box or the cup while the robot was
+#: still on its way to watch (beyond the person's 0.95 m reach): a negative watch then
+#: says nothing, the intake may have happened before it began
+UNWATCHED_VISIT = 1.2
 
 
 def monitoring_pose(home: Home, surface: str, spot: str = "medication_spot"
@@ -96,18 +103,24 @@ def watch_intake(home: Home, surface: str = "kitchen_table", *, timeout: float =
     navigator
         The navigator to drive with (default: a new one on ``home``).
     """
+    closest = None
     if navigate:
         navigator = navigator or Navigator(home)
         reasons = []
-        for goal in monitoring_poses(home, surface)[:POSES_TRIED]:
-            drive = navigator.navigate_to(goal)
-            reasons.append(drive.reason)
-            if drive.succeeded:
-                break
-        else:
-            return Outcome(NOT_TAKEN, f"the robot could not reach a pose to watch the "
-                           f"{surface} ({', '.join(reasons)})", {"observed": False}), None
+        visits = UnwatchedVisits(home, surface)
+        try:
+            for goal in monitoring_poses(home, surface)[:POSES_TRIED]:
+                drive = navigator.navigate_to(goal)
+                reasons.append(drive.reason)
+                if drive.succeeded:
+                    break
+            else:
+                return Outcome(NOT_TAKEN, f"the robot could not reach a pose to watch the "
+                               f"{surface} ({', '.join(reasons)})", {"observed": False}), None
+        finally:
+            closest = visits.stop()
     watcher = IntakeWatcher(home, surface, seed, options)
+    started_at = home.clock.now
     found = watcher.start()
     centre = watcher.workspace.outline.mean(axis=0)
     end = home.clock.now + timeout
@@ -125,9 +138,12 @@ def watch_intake(home: Home, surface: str = "kitchen_table", *, timeout: float =
             break
     report = watcher.report()
     seen = [str(s.triplet) for s in report.seen]
+    unseen = closest is not None and closest <= UNWATCHED_VISIT
     detail = {"observed": True, "seen": seen, "missing": report.missing,
               "frames": len(report.frames), "detected": sorted(found),
-              "events": [(e.time, e.object, e.change) for e in report.events]}
+              "events": [(e.time, e.object, e.change) for e in report.events],
+              "watch_started": round(started_at, 3), "conclusive": report.positive or not unseen,
+              "closest_unwatched_m": None if closest is None else round(closest, 3)}
     if report.positive:
         return Outcome(TAKEN, "every step of the intake was seen: " + ", ".join(seen),
                        detail), report
@@ -135,7 +151,32 @@ def watch_intake(home: Home, surface: str = "kitchen_table", *, timeout: float =
         why = "the person did not come to take the medication"
     else:
         why = f"seen: {', '.join(seen)}; missing: {', '.join(report.missing)}"
+    if unseen:
+        why += (f"; but the person was {closest:.1f} m from the {surface.replace('_', ' ')}'s "
+                "objects before the watch began: the intake may have gone unseen")
     return Outcome(NOT_TAKEN, why, detail), report
+
+
+class UnwatchedVisits:
+    """The closest the tracked person (their pose P_h is tracked, seed 001 §3.3) comes to
+    the small objects on ``surface`` from now until :meth:`stop`: while the robot drives
+    to its monitoring pose nobody watches the intake (§3.2's monitor starts once parked)."""
+
+    def __init__(self, home: Home, surface: str) -> None:
+        self.home = home
+        names = home.semantic_map.objects_on(surface)
+        self.objects = np.array([home.object_position(n)[:2] for n in names]).reshape(-1, 2)
+        self.closest = math.inf
+        self._stop = home.on_step(self._track) if len(self.objects) else (lambda: None)
+
+    def _track(self, home: Home) -> None:
+        gap = float(np.hypot(*(self.objects - home.person.position[:2]).T).min())
+        self.closest = min(self.closest, gap)
+
+    def stop(self) -> float | None:
+        """Stop tracking; the closest distance [m] (``None`` if nothing was tracked)."""
+        self._stop()
+        return None if math.isinf(self.closest) else self.closest
 
 
 def monitor_intake(home: Home, surface: str = "kitchen_table", *, timeout: float = 180.0,
