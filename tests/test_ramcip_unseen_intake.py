@@ -100,3 +100,23 @@ def test_the_person_at_the_table_while_the_robot_drives_is_tracked():
         home.person.position = np.array(home.layout.spots["sofa_seat"], dtype=float)
         home.step()
         assert visits.closest == closest  # stopped: no longer tracked
+
+
+def test_after_an_inconclusive_watch_a_later_one_cannot_tell_either():
+    from carebook.tasks.log import EpisodeLog
+    from carebook.tasks.ramcip import missed_before
+    from carebook.tasks.registry import TaskContext
+
+    clock = iter(range(100))
+    log = EpisodeLog(lambda: float(next(clock)))
+    context = TaskContext(None, None, log=log)  # only the robot's own log is read
+    assert not missed_before(context)
+    log.write("outcome", task="request_medication", symbol="person_accepts", detail={})
+    log.write("outcome", task="monitor_intake", symbol="intake_not_detected",
+              detail={"conclusive": True})
+    assert not missed_before(context)  # watched in time, saw nothing: that is evidence
+    log.write("outcome", task="monitor_intake", symbol="intake_not_detected",
+              detail={"conclusive": False})
+    assert missed_before(context)
+    log.write("outcome", task="request_medication", symbol="person_accepts", detail={})
+    assert not missed_before(context)  # asked again: a new intake to watch for

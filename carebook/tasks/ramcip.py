@@ -15,7 +15,9 @@ over the skills and the plain pill-box functions (:mod:`carebook.tasks.handling`
   the table strategy from anything else (§4.3.1);
 * ``bring_pill_box step place`` (Act4 navigate / Act5 release at the clear spot);
 * ``request_medication m`` (Com2): ask the person to take it; they accept or dismiss;
-* ``monitor_intake`` (Perc3): the intake triplets (§3.3, Fig. 5) at the table;
+* ``monitor_intake`` (Perc3): the intake triplets (§3.3, Fig. 5) at the table; a watch
+  that saw nothing after the person had been at the table unwatched says it is not
+  ``conclusive`` (:mod:`carebook.tasks.monitoring`), and so does every later one;
 * ``return_pill_box step place`` (Act6 grasp at the table / Act7 release in storage);
 * ``monitor place`` (Monitor): back to the parking position;
 * ``reset_task`` (SysRes): stop, arm to its driving posture, check the robot is free.
@@ -321,8 +323,25 @@ def monitor_intake(context: TaskContext) -> Outcome:
     stow_arm(context.home)
     outcome, _ = watch(context.home, place(context, "table"), timeout=INTAKE_WATCH,
                        seed=context.home.seed, navigator=context.navigator)
-    symbol = "intake_detected" if outcome.symbol == TAKEN else "intake_not_detected"
-    return Outcome(symbol, outcome.reason, outcome.detail)
+    if outcome.symbol == TAKEN:
+        return Outcome("intake_detected", outcome.reason, outcome.detail)
+    if outcome.detail.get("conclusive", True) and missed_before(context):
+        return Outcome("intake_not_detected", f"{outcome.reason}; an earlier watch since the "
+                       "request could not tell, and an intake before it cannot be seen now",
+                       {**outcome.detail, "conclusive": False})
+    return Outcome("intake_not_detected", outcome.reason, outcome.detail)
+
+
+def missed_before(context: TaskContext) -> bool:
+    """An earlier watch since the last request was inconclusive (the robot's own episode
+    log): a later one that sees nothing cannot rule out an intake before the first."""
+    for event in reversed(context.log.of("outcome")):
+        if event.get("task") == "request_medication":
+            return False
+        if event.get("task") == "monitor_intake" and (
+                (event.get("detail") or {}).get("conclusive") is False):
+            return True
+    return False
 
 
 @task("monitor", params=("place",), timeout=600.0,
