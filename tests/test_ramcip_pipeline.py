@@ -97,6 +97,18 @@ def test_the_forgets_it_evening_finishes_with_the_call_and_the_box_put_back(forg
     assert doc["actions"][-1] == "Monitor"
 
 
+@pytest.mark.slow
+def test_an_intake_the_robot_came_too_late_to_watch_is_not_called_missed():
+    """Seed 0: the person accepts and takes the dose while the robot drives to watch;
+    the watch sees nothing, but the person was at the table unwatched: not known."""
+    result = run_ramcip(seed=0, profile="middle", script="forgets_medication_2000")
+    assert result.taken is True and result.wrong is False
+    assert result.verdict.kind == "medication_unknown" and "does not know" in result.verdict.reason
+    watch = next(s for s in result.episode.steps if s.task == "monitor_intake")
+    assert watch.outcome == "intake_not_detected" and "may have gone unseen" in watch.reason
+    assert result.pill_box_returned and result.actions[-1] == "Monitor"
+
+
 def test_episodes_are_deterministic_per_seed(took_it):
     doc, _ = took_it
     again = run_ramcip(seed=0, profile="early", script="takes_medication_2000")

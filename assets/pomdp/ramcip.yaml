@@ -68,7 +68,7 @@ actions:
     moves: {H1: M1}
     w1: "Robot successfully navigated towards the user"
     w2: "Robot failed to navigate successfully"
-    success: {value: 0.95, source: "to calibrate from carebook bench navigation (success rate of the navigate skill)"}
+    success: {value: 0.955, source: "carebook bench navigation --pairs 20 --insertions 1 --seed 0: 20 of 20 seeded start/goal drives in the default home succeeded with the seed's ±5 cm / ±2° localisation error injected (and 20 of 20 without it, 40 of 40 in the apartment); pose-to-pose drives, not the two-step parking; (k+1)/(n+2) = 21/22"}
     fault: {value: 0.005, source: "ours: a navigation node crash"}
     report_success: {value: 0.98, source: "ours"}
     false_success: {value: 0.048, source: "seed §6 / Table 3: 4 of 84 runs parked with the wrong orientation (localization)"}
@@ -88,7 +88,7 @@ actions:
     moves: {H2: L2}
     w1: "Robot navigated and parked successfully wrt the shelf"
     w2: "Robot failed to navigate and park wrt the shelf"
-    success: {value: 0.95, source: "to calibrate from carebook bench navigation (success rate of the navigate skill)"}
+    success: {value: 0.955, source: "carebook bench navigation --pairs 20 --insertions 1 --seed 0: 20 of 20 seeded start/goal drives in the default home succeeded with the seed's ±5 cm / ±2° localisation error injected (and 20 of 20 without it, 40 of 40 in the apartment); pose-to-pose drives, not the two-step parking; (k+1)/(n+2) = 21/22"}
     fault: {value: 0.005, source: "ours: a navigation node crash"}
     report_success: {value: 0.98, source: "ours"}
     false_success: {value: 0.048, source: "seed §6 / Table 3: 4 of 84 runs parked with the wrong orientation (localization)"}
@@ -108,7 +108,7 @@ actions:
     moves: {H3: H4}
     w1: "Robot grasped the pill box successfully"
     w2: "Robot failed to grasp the pill box successfully"
-    success: {value: 0.90, source: "to calibrate from carebook bench manipulation (shelf grasp)"}
+    success: {value: 0.90, source: "to calibrate from carebook bench manipulation (shelf grasp): --trials 10 --seed 0 measured 10 of 10 table grasps held (8 of 10 from the high shelf), Laplace 11/12 = 0.917, not adopted yet: with it PBVI at its default options leaves a Bellman residual of 1.39 on its belief set (tests/test_pomdp_solvers.py)"}
     fault: {value: 0.006, source: "seed §6 / Table 3: 2 of 84 arm-trajectory time-outs over the 4 arm actions of a run, 2/84/4"}
     report_success: {value: 0.98, source: "ours"}
     false_success: {value: 0.012, source: "seed §6: 1 of 84 runs a weak grasp slipped after the grasp was reported"}
@@ -118,7 +118,7 @@ actions:
     moves: {H4: H5}
     w1: "Robot navigated towards the table successfully"
     w2: "Robot failed to navigate towards the table successfully"
-    success: {value: 0.95, source: "to calibrate from carebook bench navigation (success rate of the navigate skill)"}
+    success: {value: 0.955, source: "carebook bench navigation --pairs 20 --insertions 1 --seed 0: 20 of 20 seeded start/goal drives in the default home succeeded with the seed's ±5 cm / ±2° localisation error injected (and 20 of 20 without it, 40 of 40 in the apartment); pose-to-pose drives, not the two-step parking; (k+1)/(n+2) = 21/22"}
     fault: {value: 0.005, source: "ours: a navigation node crash"}
     report_success: {value: 0.98, source: "ours"}
     false_success: {value: 0.02, source: "ours"}
@@ -169,7 +169,7 @@ actions:
     moves: {H6: H7, M3: H7}   # from M3: the robot does not call anyone
     w1: "Robot grasped the pill box from the table successfully"
     w2: "Robot failed to grasp the pill box from the table"
-    success: {value: 0.90, source: "to calibrate from carebook bench manipulation (table grasp)"}
+    success: {value: 0.90, source: "to calibrate from carebook bench manipulation (table grasp): --trials 10 --seed 0 measured 10 of 10 table grasps held (8 of 10 from the high shelf), Laplace 11/12 = 0.917, not adopted yet: with it PBVI at its default options leaves a Bellman residual of 1.39 on its belief set (tests/test_pomdp_solvers.py)"}
     fault: {value: 0.006, source: "seed §6 / Table 3: 2/84/4 arm-trajectory time-outs"}
     report_success: {value: 0.98, source: "ours"}
     false_success: {value: 0.02, source: "ours"}
