@@ -106,7 +106,22 @@ def test_the_verdict_answers_whether_the_medication_was_taken(protocol):
                                    "nothing_triggered"])
     assert (missed.verdict.kind, missed.verdict.belief) == ("medication_not_taken", 0.0)
     lost, _ = _decide(protocol, ["person_is_not_found", "called", "nothing_triggered"])
-    assert lost.verdict.belief == 0.5  # it does not know: scored as not knowing
+    assert (lost.verdict.kind, lost.verdict.belief) == ("medication_unknown", 0.5)
+
+
+def test_a_watch_that_could_not_tell_gives_no_confident_not_taken(protocol):
+    """The person was at the table before the robot watched: "not detected" is no proof."""
+    decider = RamcipPlanDecider(protocol)
+    decider.start(Situation("medication", 0.0, "the dose time"))
+    blind = {"conclusive": False}
+    for symbol in [*FORGOT, "intake_not_detected", "called", "pill_box_grasped",
+                   "pill_box_released", "nothing_triggered"]:
+        decider.next_task()
+        decider.observe(Outcome(symbol, "the person came to the table unwatched"
+                                if symbol == "intake_not_detected" else "",
+                                blind if symbol == "intake_not_detected" else {}))
+    assert (decider.verdict.kind, decider.verdict.belief) == ("medication_unknown", 0.5)
+    assert "unwatched" in decider.verdict.reason
 
 
 def test_a_failed_step_is_run_again_after_a_replan(protocol):

@@ -8,7 +8,11 @@ loads it with the place symbols bound as the POMDP episode binds them
 :class:`~carebook.executive.decider.PlanTreeDecider` over it whose verdict answers the
 RAMCIP question — ``medication_taken`` / ``medication_not_taken`` — from what the plan
 has made known when it reaches its goal (the protocol file's ``verdict`` rules), with
-belief 1.0 or 0.0 (a plan tree knows or does not; 0.5 when no rule decides).
+belief 1.0 or 0.0 (a plan tree knows or does not).  It answers ``medication_unknown``
+with belief 0.5 when no rule decides, and when "not taken" rests on an intake watch that
+said it could not tell (the person had been at the table before the robot watched: the
+watch's outcome is not ``conclusive``, :mod:`carebook.tasks.monitoring`), as the POMDP
+decider does.
 
 The plan tree has no model of the robot's own faults, so its dispatcher handles a task
 that reports ``internal_error`` (§5.2's diagnostics) as RAMCIP's ``SysRes`` does: it
@@ -37,6 +41,8 @@ from carebook.tasks.log import EpisodeLog
 
 #: The plan tree's answers to "has the person taken the medication?".
 VERDICTS = ("medication_taken", "medication_not_taken")
+#: The verdict when the plan did not learn the answer (``carebook.pomdp.decider``'s too).
+UNKNOWN = "medication_unknown"
 #: The belief a plan tree reports when no verdict rule decides.
 UNDECIDED = 0.5
 #: What a task reports when its diagnostics found a fault, and the re-initialisation.
@@ -133,9 +139,11 @@ class RamcipPlanDecider(Concluding):
         self.resets = 0
         self._error: Outcome | None = None  # the internal error a reset is clearing
         self._resetting = False
+        self._blind: Outcome | None = None  # the last intake watch, if it could not tell
 
     def start(self, situation: Situation) -> None:
         self._verdict, self.resets, self._error, self._resetting = None, 0, None, False
+        self._blind = None
         self.tree.start(situation)
         self._settle()
 
@@ -159,6 +167,8 @@ class RamcipPlanDecider(Concluding):
             self.resets += 1
             self._error = outcome
             return
+        if "conclusive" in outcome.detail:  # an intake watch
+            self._blind = None if outcome.detail["conclusive"] else outcome
         self.tree.observe(outcome)
         self._settle()
 
@@ -200,12 +210,17 @@ class RamcipPlanDecider(Concluding):
         known = self.known_now()
         for kind, facts in self.rules.items():
             hit = next((f for f in facts if known[f]), None)
+            if hit is not None and kind == VERDICTS[1] and self._blind is not None:
+                self._verdict = Verdict(UNKNOWN, f"{inner.reason}; the robot does not know: "
+                                        f"the intake watch could not tell "
+                                        f"({self._blind.reason})", UNDECIDED)
+                return
             if hit is not None:
                 belief = 1.0 if kind == VERDICTS[0] else 0.0
                 self._verdict = Verdict(kind, f"{inner.reason}; the plan made known "
                                         f"({hit})", belief)
                 return
-        self._verdict = Verdict(VERDICTS[1], f"{inner.reason}; the plan ended without "
+        self._verdict = Verdict(UNKNOWN, f"{inner.reason}; the plan ended without "
                                 "learning whether the medication was taken", UNDECIDED)
 
 

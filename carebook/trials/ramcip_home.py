@@ -64,7 +64,8 @@ def _record(spec: EpisodeSpec, episode: Any, taken: bool, drawn: list[dict]) -> 
     steps = episode.steps
     verdict = episode.verdict
     back = bool(steps) and steps[-1].task == "monitor"
-    medication = verdict.kind in ("medication_taken", "medication_not_taken")
+    medication = verdict.kind in ("medication_taken", "medication_not_taken",
+                                  "medication_unknown")
     terminal = ("completed" if back and medication else
                 "aborted" if verdict.kind == "aborted" else "step_limit")
     belief = verdict.belief
