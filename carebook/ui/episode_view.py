@@ -9,11 +9,12 @@ the home (:mod:`~carebook.ui.meshcat_view`): with ``live=True`` the meshcat serv
 follows the robot and the person while the episode runs (JupyterLab); otherwise the
 static export carries the recorded episode as an animation (notebooks under test,
 reports), with its own play / pause, time slider, simulated clock and speed under the
-view (:mod:`~carebook.ui.playback`).  After the episode a play button and one slider
-replay the log step by step, the simulated clock of the step beside them: the plan at
-that step, the robot and the person where they were then, and the sensor timeline up to
-that moment move together.  Plan boxes carry short plain labels (the protocol's
-wording); the caption names the full task.
+view (:mod:`~carebook.ui.playback`); a live view gets the same control from the kernel
+after the episode (:class:`~carebook.ui.live_playback.LivePlayback`).  After the
+episode a play button and one slider replay the log step by step, the simulated clock
+of the step beside them: the plan at that step, the robot and the person where they
+were then, and the sensor timeline up to that moment move together.  Plan boxes carry
+short plain labels (the protocol's wording); the caption names the full task.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from carebook.home.clock import format_time
 from carebook.planner import PlanGraph
 from carebook.planner.wording import Wording
 from carebook.tasks.log import EpisodeLog
+from carebook.ui.live_playback import LivePlayback
 from carebook.ui.meshcat_view import EpisodeRecorder, HomeView
 from carebook.ui.plan_figure import draw_plan
 from carebook.ui.timeline import plot_sensor_timeline
@@ -93,6 +95,10 @@ class EpisodeView:
         self.widget = widgets.VBox([widgets.HBox([plan, self.scene]),
                                     widgets.HBox([self.play, self.slider, self.clock]),
                                     self.timeline])
+        self.playback: LivePlayback | None = None  # a live view's replay of the 3D frames
+        if live:  # the server's view follows the episode from the start
+            with self.scene:
+                display(self.view.vis.jupyter_cell(height=420))
         self.log.listen(self._event)
 
     # -- running ------------------------------------------------------------------------
@@ -108,6 +114,9 @@ class EpisodeView:
                                   **options)
         if self.recorder is not None:
             self.recorder.finish(play=False)
+            if self.live and self.recorder.frames:
+                self.playback = LivePlayback(self.recorder, height=420)
+                self.widget.children = (*self.widget.children, self.playback.widget)
         if self.moments:
             self.slider.max = self.play.max = len(self.moments) - 1
             self.slider.disabled = self.play.disabled = False

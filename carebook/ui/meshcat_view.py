@@ -19,7 +19,9 @@ meshcat animation (played back in the static page too).  Camera presets: ``"top"
 from __future__ import annotations
 
 import base64
+import contextlib
 import importlib.util
+import io
 import warnings
 from collections.abc import Sequence
 from pathlib import Path
@@ -159,10 +161,12 @@ class HomeView:
     def __init__(self, home: Home, live: bool = False, labels: bool = True) -> None:
         self.home = home
         self.window = None if live else StaticWindow()
-        self.vis = meshcat.Visualizer() if live else meshcat.Visualizer(window=self.window)
+        with contextlib.redirect_stdout(io.StringIO()):  # the server's URL: in the cell
+            self.vis = meshcat.Visualizer(window=self.window)
         self.root = self.vis["home"]
         self.labels = labels
         self._links: dict[str, list[tuple[str, int, str]]] = {}  # body -> (name, link, path)
+        self.recording: EpisodeRecorder | None = None  # the last finished recording
         self.build()
         self.preset = "overview"
         self.camera: CameraPose | None = None
@@ -318,9 +322,15 @@ class HomeView:
                     f'style="width:100%;height:{height}px;border:none"></iframe></div>')
 
     def jupyter_cell(self, height: int = 450) -> object:
-        """The live viewer in a notebook cell (``live=True`` views only)."""
+        """The viewer in a notebook cell: a live view from meshcat's server -- with play /
+        pause, a time slider, the clock and a speed choice once a recording is finished
+        (:class:`~carebook.ui.live_playback.LivePlayback`) -- or the static page."""
         if self.window is not None:
             return self.show(height)
+        if self.recording is not None:
+            from carebook.ui.live_playback import LivePlayback
+
+            return LivePlayback(self.recording, height=height)
         return self.vis.jupyter_cell(height=height)
 
     def close(self) -> None:
@@ -376,11 +386,17 @@ class EpisodeRecorder:
                 for (_, _, path), pose in zip(self._paths, poses, strict=True):
                     frame[path].set_transform(pose)
         self.view.vis.set_animation(animation, play=play, repetitions=1)
+        self.view.recording = self
         if self.view.window is not None:
             self.view.window.playback = self.timeline
         if self.view.preset == "overview":  # frame the whole drive, not where it ended
             self.view.set_camera("overview", focus=self.robot_path())
         return animation
+
+    @property
+    def paths(self) -> list[tuple[str, int, str]]:
+        """``(body, link, scene path)`` of each moving link, in the order of the poses."""
+        return self._paths
 
     def robot_path(self) -> list[tuple[float, float, float]]:
         """Where the robot's base was at each sample [m] (at body height)."""
