@@ -129,3 +129,24 @@ def test_parking_markers_are_named_in_the_legend() -> None:
     fig = plots.plot_parking([result])
     assert _legend(fig) == ["rejected candidate", "feasible candidate", "target: person",
                             "chosen pose (arrow: heading)"]
+
+
+def test_manipulation_figures_are_shown_once_not_twice() -> None:
+    """A figure left open in pyplot is drawn again by the inline backend at the end of the
+    cell: the notebook showed each manipulation figure twice."""
+    import matplotlib.pyplot as plt
+
+    from carebook.skills.manipulation.reaches import (
+        FAMILIES,
+        FamilyFigures,
+        WeightingComparison,
+    )
+    from carebook.ui.manipulation_plots import plot_weighting
+
+    plt.close("all")
+    figures = {name: {f: FamilyFigures(1.0, 0.1, 0.05, (0.1, 0.05)) for f in FAMILIES}
+               for name in ("plain", "weighted")}
+    fig = plot_weighting(WeightingComparison(0, 2, figures))
+    assert plt.get_fignums() == [] and len(fig.axes) == len(FAMILIES)
+    assert [t.get_text() for t in fig.axes[0].get_xticklabels()] == [
+        "plain J⁺ (W = I)", "W₀·w(q, q̇), §4.2"]

@@ -6,21 +6,20 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
 from carebook.skills.manipulation.arm_control import LandingResult
 from carebook.skills.manipulation.reaches import FAMILIES, WeightingComparison
 from carebook.skills.manipulation.slippage import SlipRecording
-
-LABELS = {"plain": "plain J⁺ (W = I)", "metric": "metric W₀", "weighted": "W₀·w(q, q̇), §4.2"}
+from carebook.ui.readouts import WEIGHTING_NAMES as LABELS
 
 
 def plot_weighting(comparison: WeightingComparison) -> Figure:
     """Per family of reaches, each reach's minimum normalised distance to the joint
     limits under each resolution (0 = a joint at a limit, 0.5 = all mid-range)."""
-    fig, axes = plt.subplots(1, len(FAMILIES), figsize=(11, 3.4), sharey=True)
+    fig = Figure(figsize=(11, 3.4))  # not pyplot's: a notebook shows it once, not twice
+    axes = fig.subplots(1, len(FAMILIES), sharey=True)
     names = list(comparison.figures)
     for ax, family in zip(axes, FAMILIES, strict=True):
         for i, name in enumerate(names):
@@ -41,7 +40,8 @@ def plot_weighting(comparison: WeightingComparison) -> Figure:
 def plot_landing(result: LandingResult) -> Figure:
     """Force along the surface normal over a landing: the wrist sensor, the physics
     engine's contact force, the desired force and the bound; the hand's height."""
-    fig, (ax, bx) = plt.subplots(2, 1, figsize=(7, 4.5), sharex=True)
+    fig = Figure(figsize=(7, 4.5))
+    ax, bx = fig.subplots(2, 1, sharex=True)
     ax.plot(result.times, result.sensed, label="wrist F/T (filtered)")
     ax.plot(result.times, result.true_force, label="contact force (pybullet)", alpha=0.7)
     ax.axhline(result.desired_force, ls="--", color="grey", label="|F_d|")
@@ -59,8 +59,8 @@ def plot_landing(result: LandingResult) -> Figure:
 def plot_slip(recordings: Sequence[SlipRecording], flagged: Sequence[tuple] = ()) -> Figure:
     """Finger force magnitudes of recordings, the true slip shaded, detections marked
     (``flagged``: per recording ``(flags, ends)`` from ``SlipDetector.predict``)."""
-    fig, axes = plt.subplots(len(recordings), 1, figsize=(8, 1.9 * len(recordings)),
-                             sharex=True, squeeze=False)
+    fig = Figure(figsize=(8, 1.9 * len(recordings)))
+    axes = fig.subplots(len(recordings), 1, sharex=True, squeeze=False)
     for i, (ax, rec) in enumerate(zip(axes[:, 0], recordings, strict=True)):
         t = np.arange(len(rec.forces)) / rec.rate
         for k, finger in enumerate("abc"):

@@ -20,6 +20,7 @@ from carebook.skills.navigation.dwa import DwaResult
 from carebook.skills.navigation.expansions import Expansions
 from carebook.skills.navigation.navigate import NavigationOutcome
 from carebook.skills.navigation.parking import ParkingResult
+from carebook.ui.readouts import drive_result
 
 
 def _extent(costmap: Costmap) -> tuple[float, float, float, float]:
@@ -148,10 +149,7 @@ def drive_label(name: str, outcome: NavigationOutcome) -> str:
     """A legend entry saying what a drive was for and how it went: ``"to the person:
     arrived, 3.2 m"``; a drive that started where it had to be says so (``"already in
     place, 0.0 m"``) rather than an unexplained 0.0 m."""
-    how = outcome.reason.replace("_", " ")
-    if outcome.succeeded:
-        how = "already in place" if outcome.travelled < 0.05 else "arrived"
-    return f"{name}: {how}, {outcome.travelled:.1f} m"
+    return f"{name}: {drive_result(outcome)}, {outcome.travelled:.1f} m"
 
 
 def plot_expansions(costmap: Costmap, rows: Sequence[tuple[str, Sequence[Expansions]]],
