@@ -46,8 +46,10 @@ def test_weightings_and_grasp_candidates_are_tables_with_units() -> None:
                for name, reached, mean, worst in (("plain", 0.0, 0.0, 0.0),
                                                   ("weighted", 1.0, 0.12549, 0.1))}
     table = readouts.weighting_table(WeightingComparison(0, 3, figures))
-    assert table.rows == (("table", "plain J⁺ (W = I)", "0%", "0.000", "0.000"),
-                          ("table", "W₀·w(q, q̇), §4.2", "100%", "0.125", "0.100"))
+    assert table.rows == (("table", "plain", "plain J⁺ (W = I)", "0%", "0.000", "0.000"),
+                          ("table", "weighted", "W₀·w(q, q̇), §4.2", "100%", "0.125", "0.100"))
+    first, second = str(table).splitlines()[-2:]  # q̇'s dot takes no column
+    assert first.index("0%") + 1 == second.index("100%") + 2
     candidate = SimpleNamespace(state=SimpleNamespace(label="u=-x_O"), reachable=True,
                                 collision_free=False, score=0.0719999)
     assert readouts.grasp_candidates(SimpleNamespace(candidates=[candidate])).rows == (
@@ -115,7 +117,8 @@ def test_trial_readouts_faults_validation_episodes_and_terminals() -> None:
     assert {line[at:].split("  ")[0] for line in lines} == {
         k.category.replace("_", " ") for k in faults.kinds}
     assert readouts.validation(Validation(True, 16)) == (
-        "valid: the plan reaches the goal in every one of the 16 initial worlds (worlds)")
+        "valid: the plan reaches the goal in every one of the 16 initial worlds (run world by "
+        "world)")
     bad = readouts.validation(Validation(False, 4, ["world 2: goal not reached"]))
     assert bad == "not valid (1 problem in 4 worlds): world 2: goal not reached"
     record = EpisodeRecord(3, 12, "ramcip", "pomdp", False, "terminated", False,
@@ -128,3 +131,8 @@ def test_trial_readouts_faults_validation_episodes_and_terminals() -> None:
         "  2. fetch_pill_box(navigate, shelf) -> terminated")
     ends = [SimpleNamespace(terminal=t) for t in ("aborted", "completed", "completed")]
     assert readouts.terminal_counts(ends) == "completed 2, aborted 1"
+
+
+def test_a_table_shows_as_text_in_a_plain_console_too() -> None:
+    table = readouts.Table(("a", "b"), (("x", "1"),))
+    assert repr(table) == str(table) == "a  b\n-  -\nx  1"

@@ -10,7 +10,9 @@ notebook shows instead: a sentence with rounded, named figures and units, or a
 from __future__ import annotations
 
 import html
+import math
 import re
+import unicodedata
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -23,9 +25,10 @@ WEIGHTING_NAMES = {"plain": "plain J⁺ (W = I)", "metric": "metric W₀",
 _NUMBER = re.compile(r"^[-+−]?\d[\d.,]*\s*(%|[a-zA-Z°/]+)?$")  # right-aligned cells
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Table:
-    """A small table of formatted cells: ``print()`` it, or let JupyterLab render it.
+    """A small table of formatted cells: ``print()`` it, or let JupyterLab render it
+    (HTML; a plain console shows the same aligned text as ``print``).
 
     Raises
     ------
@@ -48,18 +51,21 @@ class Table:
         return bool(cells) and all(_NUMBER.match(c) for c in cells)
 
     def __str__(self) -> str:
-        widths = [max(len(c), *(len(r[i]) for r in self.rows)) if self.rows else len(c)
-                  for i, c in enumerate(self.columns)]
+        widths = [max(_width(c), *(_width(r[i]) for r in self.rows)) if self.rows
+                  else _width(c) for i, c in enumerate(self.columns)]
         right = [self._right(i) for i in range(len(self.columns))]
 
         def line(cells: Sequence[str]) -> str:
-            return "  ".join(c.rjust(w) if r else c.ljust(w)
-                             for c, w, r in zip(cells, widths, right, strict=True)).rstrip()
+            pads = [" " * (w - _width(c)) for c, w in zip(cells, widths, strict=True)]
+            return "  ".join(p + c if r else c + p
+                             for c, p, r in zip(cells, pads, right, strict=True)).rstrip()
 
         out = [self.title] if self.title else []
         out += [line(self.columns), "  ".join("-" * w for w in widths)]
         out += [line(row) for row in self.rows]
         return "\n".join(out)
+
+    __repr__ = __str__
 
     def _repr_html_(self) -> str:
         right = [self._right(i) for i in range(len(self.columns))]
@@ -74,6 +80,11 @@ class Table:
                        + "</tr>" for row in self.rows)
         caption = f"<caption>{html.escape(self.title)}</caption>" if self.title else ""
         return f"<table>{caption}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+
+
+def _width(text: str) -> int:
+    """Columns ``text`` takes in a monospace font (combining marks such as q̇'s dot: none)."""
+    return sum(not unicodedata.combining(c) for c in text)
 
 
 def _words(symbol: str) -> str:
@@ -147,8 +158,9 @@ def drives(outcomes: Mapping[str, Any]) -> Table:
 def weighting_table(comparison) -> Table:
     """Per family of reaches and weighting: the share reached and how close the arm came
     to a joint limit (normalised distance: 0 at a limit, 0.5 mid-range)."""
-    return Table(("reaches", "weighting", "reached", "closest to a limit: mean", "worst"),
-                 tuple((family, WEIGHTING_NAMES.get(name, name), f"{reached:.0%}",
+    return Table(("reaches", "weighting", "W", "reached", "closest to a limit: mean",
+                  "worst"),
+                 tuple((family, name, WEIGHTING_NAMES.get(name, ""), f"{reached:.0%}",
                         f"{mean:.3f}", f"{worst:.3f}")
                        for family, name, reached, mean, worst in comparison.rows()),
                  f"joint-limit weighting, {comparison.per_family} seeded reaches per family")
@@ -182,7 +194,7 @@ def intake_timeline(person_log: Iterable[Any], seen: Iterable[Any]) -> Table:
     rows.sort(key=lambda r: (r[0], r[1]))
 
     def tenths(t: float) -> str:
-        whole, tenth = divmod(round(10 * t), 10)
+        whole, tenth = divmod(math.floor(10 * t + 0.5), 10)  # half a tenth rounds up
         return f"{format_time(whole)}.{tenth}"
 
     return Table(("time", "the person did (truth)", "the robot recognised"),
@@ -191,12 +203,13 @@ def intake_timeline(person_log: Iterable[Any], seen: Iterable[Any]) -> Table:
 
 # -- 09: trials ----------------------------------------------------------------------------
 def fault_table(model) -> Table:
-    """The kinds of a fault model (``carebook.trials.faults.FaultModel``)."""
+    """The kinds of a fault model (``carebook.trials.faults.FaultModel``); ``target``:
+    how many of the seed's 84 runs the kind is calibrated to end."""
     def task(k) -> str:
         return f"{k.task} ({_words(k.step)})" if k.step else k.task
 
     return Table(("fault", "strikes", "category", "effect", "rate per call",
-                  "seed's runs", "carebook's recovery"),
+                  "target", "carebook's recovery"),
                  tuple((_words(k.name), task(k), _words(k.category), k.effect, f"{k.rate:.3f}",
                         f"{k.target} of 84" if k.target is not None else "",
                         _words(k.recovery.strategy) if k.recovery else "none")
@@ -206,9 +219,11 @@ def fault_table(model) -> Table:
 
 def validation(result) -> str:
     """A plan's validation (``carebook.planner.Validation``) in one sentence."""
+    how = {"worlds": "run world by world", "beliefs": "run on belief states"}.get(
+        result.method, result.method)
     if result.valid:
         return (f"valid: the plan reaches the goal in every one of the {result.worlds} "
-                f"initial worlds ({result.method})")
+                f"initial worlds ({how})")
     return (f"not valid ({_plural(len(result.problems), 'problem')} in "
             f"{result.worlds} worlds): " + "; ".join(result.problems))
 
