@@ -25,7 +25,7 @@ def test_a_table_aligns_its_columns_and_renders_as_html() -> None:
     assert lines[3].endswith(" 2.0 m") and lines[4].endswith("14.6 m")  # numbers right
     assert len(lines[3]) == len(lines[4])  # one width per column
     page = table._repr_html_()
-    assert "<caption>drives</caption>" in page and "<td style=\"text-align:right\">2.0 m" in page
+    assert ">drives</caption>" in page and "<td style=\"text-align:right\">2.0 m" in page
     assert readouts.Table(("a",), (("<b>",),))._repr_html_().count("&lt;b&gt;") == 1
     with pytest.raises(ValueError, match="2 cells for 1 columns"):
         readouts.Table(("a",), (("x", "y"),))

@@ -78,7 +78,8 @@ class Table:
         body = "".join("<tr>" + "".join(cell("td", c, r) for c, r in zip(row, right,
                                                                           strict=True))
                        + "</tr>" for row in self.rows)
-        caption = f"<caption>{html.escape(self.title)}</caption>" if self.title else ""
+        caption = (f'<caption style="text-align:left">{html.escape(self.title)}</caption>'
+                   if self.title else "")
         return f"<table>{caption}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
 
 
