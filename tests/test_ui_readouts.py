@@ -136,3 +136,17 @@ def test_trial_readouts_faults_validation_episodes_and_terminals() -> None:
 def test_a_table_shows_as_text_in_a_plain_console_too() -> None:
     table = readouts.Table(("a", "b"), (("x", "1"),))
     assert repr(table) == str(table) == "a  b\n-  -\nx  1"
+
+
+def test_the_doors_of_a_home_with_their_leaves_and_state() -> None:
+    from carebook.home import Home
+
+    with Home("default", seed=1, script=[]) as home:
+        home.close_door("kitchen_living")
+        rows = {row[0]: row for row in readouts.doors(home).rows}
+        assert set(rows) == set(home.layout.doors)
+        assert rows["kitchen_living"][3] == "closed" and rows["hall_kitchen"][3] == "open"
+        door = home.layout.doors["kitchen_living"]
+        assert rows["kitchen_living"][1] == " and ".join(r.replace("_", " ")
+                                                         for r in door.between)
+        assert rows["kitchen_living"][2] == door.kind

@@ -155,6 +155,14 @@ def drives(outcomes: Mapping[str, Any]) -> Table:
                         str(o.replans)) for name, o in outcomes.items()))
 
 
+def doors(home) -> Table:
+    """Each door of a home: the rooms it joins, its leaf and whether it is open now."""
+    return Table(("door", "between", "leaf", "now"),
+                 tuple((name, " and ".join(_words(r) for r in door.between),
+                        door.kind if door.leaf else "none (a doorway)", home.door_state(name))
+                       for name, door in home.layout.doors.items()))
+
+
 # -- 06: manipulation ----------------------------------------------------------------------
 def weighting_table(comparison) -> Table:
     """Per family of reaches and weighting: the share reached and how close the arm came
