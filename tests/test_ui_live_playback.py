@@ -142,3 +142,37 @@ def test_a_live_view_served_by_meshcat_carries_the_slider() -> None:
             assert held and np.allclose(held[-1], recorder.frames[k][1][person])
         finally:
             view.close()
+
+
+def test_a_live_episode_view_gets_the_replay_control_after_the_episode() -> None:
+    import dataclasses
+
+    from carebook.executive import load_protocol
+    from carebook.home import PROFILES
+    from carebook.ui.episode_view import EpisodeView
+
+    person = dataclasses.replace(PROFILES["middle"], follow_reminder=0.0, follow_video=1.0)
+    with Home("default", seed=1, start="21:55", behaviour=person,
+              script="opens_door_2200") as home:
+        view = EpisodeView(home, live=True, every=2.0)
+        try:
+            assert view.playback is None  # nothing recorded yet
+            view.run(load_protocol("wandering", home.layout))
+            player = view.playback
+            assert player is not None and player.widget in view.widget.children
+            assert player.recorder is view.recorder and player.height == 420
+            robot = next(i for i, (body, link, _) in enumerate(view.recorder.paths)
+                         if body == "robot" and link == -1)
+            frames = view.recorder.frames
+            k = next(k for k in range(len(frames) // 2, 0, -1)
+                     if not np.allclose(frames[k][1][robot], frames[-1][1][robot])
+                     and not np.allclose(frames[k][1][robot], frames[0][1][robot]))
+            player.slider.value = player.keyframes[k]  # back to where the robot was then
+            path = f"/meshcat/home/{view.recorder.paths[robot][2]}"
+            scene = [umsgpack.unpackb(base64.b64decode(b))
+                     for b in BLOB.findall(view.view.vis.static_html())]
+            held = [_matrix(c["matrix"]) for c in scene
+                    if c.get("type") == "set_transform" and c.get("path") == path]
+            assert np.allclose(held[-1], frames[k][1][robot])
+        finally:
+            view.view.close()
