@@ -71,6 +71,12 @@ def test_the_picture_is_svg_that_fits_with_the_full_action_on_hover(bottle) -> N
     assert "show_bottle bottle bottle" in titles and len(titles) == len(bottle.graph)
     assert "Show the medication bottle: show_bottle bottle bottle" in picture.caption
     assert "<details>" in picture._repr_html_()
+    text = repr(picture)  # a console shows the steps, not the SVG's source
+    assert text.startswith(f"a plan picture of {len(bottle.graph)} steps:\n")
+    assert "<svg" not in text and "show_bottle bottle bottle" in text
+    from carebook.ui.plan_diff import PlanPictures
+
+    assert repr(PlanPictures((picture, picture))) == f"{text}\n\n{text}"
 
 
 def test_to_dot_names_every_node_and_edge_with_labels_and_tooltips(bottle) -> None:

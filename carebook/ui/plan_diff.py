@@ -54,6 +54,9 @@ class PlanPictures:
 
     pictures: tuple[PlanPicture, ...]
 
+    def __repr__(self) -> str:
+        return "\n\n".join(repr(p) for p in self.pictures)
+
     def _repr_html_(self) -> str:
         return "".join(f"<div style='margin-bottom:1em'>{p._repr_html_()}</div>"
                        for p in self.pictures)

@@ -188,6 +188,10 @@ class PlanPicture:
         """The steps in text: ``"label: action"``, one per line."""
         return "\n".join(f"{label}: {action}" for label, action in self.steps)
 
+    def __repr__(self) -> str:
+        """Where no HTML is shown (a console): the steps, not the SVG's source."""
+        return f"a plan picture of {len(self.steps)} steps:\n{self.caption}"
+
     def _repr_html_(self) -> str:
         items = "".join(f"<li>{html.escape(label)} — <code>{html.escape(action)}</code></li>"
                         for label, action in self.steps)
