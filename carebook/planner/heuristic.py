@@ -78,7 +78,8 @@ class _Relaxation:
     ground actions.
     """
 
-    def __init__(self, rules: list[Rule], goal_literal: int, atoms: int) -> None:
+    def __init__(self, rules: list[Rule], goal_literal: int, atoms: int,
+                 actions: list[int | None] | None = None) -> None:
         self.rules = rules
         self.goal_literal = goal_literal
         self.atoms = atoms  # the fluents whose literals this relaxation reads
@@ -89,22 +90,30 @@ class _Relaxation:
             return literal if literal == goal_literal else literal // 2 + shift * (literal % 2)
 
         merged: dict[tuple[int, tuple[int, ...]], int] = {}
-        for cost, pre, effects in rules:
+        origins: dict[tuple[int, tuple[int, ...]], list[tuple[int, int | None]]] = {}
+        for number, (cost, pre, effects) in enumerate(rules):
             key = (cost, tuple(sorted({place(literal) for literal in pre})))
-            mask = merged.get(key, 0)
+            own = 0
             for effect in effects:
-                mask |= 1 << place(effect)
-            merged[key] = mask
+                own |= 1 << place(effect)
+            merged[key] = merged.get(key, 0) | own
+            origins.setdefault(key, []).append((own, actions[number] if actions else None))
         self.steps = [cost for cost, _ in merged]
         self.effects = list(merged.values())
         self.needs = [len(pre) for _, pre in merged]
+        self.pres = [pre for _, pre in merged]
+        #: per merged rule, the action each of its effects comes from (None: a oneof's)
+        self.origins = list(origins.values())
         # rules needing one literal fire as soon as it settles: one mask per (literal, cost)
         unary: dict[int, dict[int, int]] = {}
         self.by_literal: dict[int, list[int]] = {}  # the rules needing two or more
+        #: the merged rules behind each unary mask, for the relaxed plan's extraction
+        self.unary_rules: dict[tuple[int, int], list[int]] = {}
         for number, (cost, pre) in enumerate(merged):
             if len(pre) == 1:
                 masks = unary.setdefault(pre[0], {})
                 masks[cost] = masks.get(cost, 0) | self.effects[number]
+                self.unary_rules.setdefault((pre[0], cost), []).append(number)
                 continue
             for literal in pre:
                 self.by_literal.setdefault(literal, []).append(number)
@@ -113,6 +122,24 @@ class _Relaxation:
         self.least_step = min(self.steps, default=0)  # 0 with a oneof's free rules
         self.needed = sum(1 << literal for literal in {*self.by_literal, *self.unary})
         self.cache: dict[tuple[int, int, int, bool, bool], float] = {}
+        self.plans: dict[tuple[int, int, int], tuple[float, int]] = {}
+        #: per action, the literals (bit layout) its rules give, with what a oneof's
+        #: free rules derive from them (so sensing p or its oneof partner are alike)
+        self.gives: dict[int, int] = {}
+        for own_rules in self.origins:
+            for own, action in own_rules:
+                if action is not None:
+                    self.gives[action] = self.gives.get(action, 0) | own
+        derived = [(1 << pre[0], self.effects[n]) for n, (cost, pre) in enumerate(merged)
+                   if cost == 0 and len(pre) == 1]
+        for action, given in self.gives.items():
+            grown = None
+            while grown != given:
+                grown = given
+                for literal, effect in derived:
+                    if given & literal:
+                        given |= effect
+            self.gives[action] = given
 
     def value(self, every: int, some: int, keep: int, knowledge: bool,
               changeable: tuple[int, int], additive: bool = True) -> float:
@@ -128,6 +155,14 @@ class _Relaxation:
         cached = self.cache.get(key)
         if cached is not None:
             return cached
+        start, blocked = self._start(every, some, keep, knowledge, changeable)
+        value = self.cache[key] = self._cost(start, blocked, additive)
+        return value
+
+    def _start(self, every: int, some: int, keep: int, knowledge: bool,
+               changeable: tuple[int, int]) -> tuple[int, int]:
+        """The literals a belief starts from and those it can never reach (bit layout)."""
+        mask = self.atoms
         deleted, added = changeable
         tracked = keep & mask
         if knowledge:  # K p where p holds in every world, K not p where in none
@@ -138,11 +173,71 @@ class _Relaxation:
         shift = self.shift
         # no world can ever reach it: false now and nothing makes it true
         blocked = tracked & ~some & ~added | (tracked & every & ~deleted) << shift
-        value = self.cache[key] = self._cost(positive | negative << shift, blocked, additive)
-        return value
+        return positive | negative << shift, blocked
 
-    def _cost(self, start: int, blocked: int, additive: bool = True) -> float:
-        """The goal's cost from the literals of ``start`` (masks of the bit layout)."""
+    def relaxed_plan(self, every: int, some: int, keep: int,
+                     changeable: tuple[int, int]) -> tuple[float, int]:
+        """``(h_FF, first literals)`` over knowledge literals (Hoffmann & Nebel 2001).
+
+        The relaxed plan is read back from ``h_add``'s best supporters (Keyder & Geffner
+        2008): from the goal literal, each literal not held at the start takes the rule
+        that first reached it at its cost, and that rule's needed literals in turn.  Its
+        size is the number of distinct actions in it, so a literal that two rules need
+        is paid once -- ``h_add`` pays it twice, which makes walking back to fetch a key
+        look like climbing.  The first literals are the plan's literals one action away
+        from the start (FF's goals at layer 1): an action that gives one is one of FF's
+        *helpful actions*.  ``(inf, 0)`` when the goal
+        literal cannot be reached.
+        """
+        mask = self.atoms
+        key = (every & mask, some & mask, keep & mask)
+        cached = self.plans.get(key)
+        if cached is not None:
+            return cached
+        start, blocked = self._start(every, some, keep, True, changeable)
+        sources: dict[int, list[tuple[int, int | tuple[int, int]]]] = {}
+        levels: list[tuple[int, int]] = []
+        if self._cost(start, blocked, True, sources, levels) == INFINITY:
+            result: tuple[float, int] = (INFINITY, 0)
+        else:
+            result = self._extract(start, sources, levels)
+        self.plans[key] = result
+        return result
+
+    def _extract(self, start: int, sources: dict, levels: list[tuple[int, int]]
+                 ) -> tuple[float, int]:
+        """The relaxed plan behind the goal literal's cost (see :meth:`relaxed_plan`)."""
+        used: set[int] = set()
+        first = 0
+        todo = [2 * self.shift]
+        seen = start
+        while todo:
+            literal = todo.pop()
+            bit = 1 << literal
+            if seen & bit:
+                continue
+            seen |= bit
+            cost = next(level for level, settled in levels if settled & bit)
+            ref = next(ref for gained, ref in sources[cost] if gained & bit)
+            if isinstance(ref, tuple):  # a unary mask: the merged rule giving the literal
+                number = next(n for n in self.unary_rules[ref] if self.effects[n] & bit)
+            else:
+                number = ref
+            action = next(a for own, a in self.origins[number] if own & bit)
+            if action is not None:
+                used.add(action)
+            if cost <= 1:  # one action from the start (oneof rules are free)
+                first |= bit
+            todo.extend(self.pres[number])
+        return float(len(used)), first
+
+    def _cost(self, start: int, blocked: int, additive: bool = True,
+              sources: dict | None = None, levels: list | None = None) -> float:
+        """The goal's cost from the literals of ``start`` (masks of the bit layout).
+
+        With ``sources`` and ``levels``: record, per cost, which rule put which literals
+        in that bucket, and the literals settled at each cost (for :meth:`_extract`).
+        """
         steps, effects, by_literal = self.steps, self.effects, self.by_literal
         waiting = list(self.needs)
         paid = [0] * len(steps)
@@ -151,6 +246,8 @@ class _Relaxation:
         for number in self.free_rules:
             cost = steps[number]
             buckets[cost] = buckets.get(cost, 0) | effects[number] & allowed
+            if sources is not None:
+                sources.setdefault(cost, []).append((effects[number] & allowed, number))
         keys = list(buckets)
         heapq.heapify(keys)
         done = 0
@@ -162,6 +259,8 @@ class _Relaxation:
                 fresh = buckets.pop(cost, 0) & ~done
                 if not fresh:
                     break
+                if levels is not None:
+                    levels.append((cost, fresh))
                 if fresh & goal:
                     return cost
                 done |= fresh
@@ -172,7 +271,11 @@ class _Relaxation:
                         gained = mask & allowed & ~done
                         if gained:
                             total = cost + step
+                            if sources is not None:
+                                sources.setdefault(total, []).append((gained, (literal, step)))
                             if gained & goal and total <= soonest:
+                                if levels is not None:
+                                    levels.append((total, goal))
                                 return total
                             if total not in buckets:
                                 buckets[total] = 0
@@ -187,7 +290,11 @@ class _Relaxation:
                             total = paid[number] + steps[number]
                             gained = effects[number] & allowed & ~done
                             if gained:
+                                if sources is not None:
+                                    sources.setdefault(total, []).append((gained, number))
                                 if gained & goal and total <= soonest:
+                                    if levels is not None:
+                                        levels.append((total, goal))
                                     return total
                                 if total not in buckets:
                                     buckets[total] = 0
@@ -211,14 +318,16 @@ class RelaxedPlanHeuristic:
         task = space.task
         goal_literal = 2 * len(task.atoms)
         rules: list[Rule] = []
+        actions: list[int | None] = []  # the action each rule relaxes; None: a oneof's
 
         def add_rules(cost: int, condition: Condition, extra: tuple[int, ...],
-                      effects: tuple[int, ...]) -> None:
+                      effects: tuple[int, ...], index: int) -> None:
             terms = _dnf(condition)
             if terms is None:
                 terms = [()]  # too large to relax exactly: optimistic
             for term in terms:
                 rules.append((cost, tuple(dict.fromkeys(term + extra)), effects))
+                actions.append(index)
 
         for index in space.relevance(0)[1]:
             action = task.actions[index]
@@ -227,30 +336,41 @@ class RelaxedPlanHeuristic:
             for pre_term in pre_terms:
                 if action.observe is not None:
                     rules.append((1, pre_term, (2 * action.observe, 2 * action.observe + 1)))
+                    actions.append(index)
                 for effect in action.effects:
                     literals = tuple([2 * a for a in bits(effect.add & space.relevant)]
                                      + [2 * a + 1 for a in bits(effect.delete & space.relevant)])
                     if literals:
-                        add_rules(1, effect.condition, pre_term, literals)
+                        add_rules(1, effect.condition, pre_term, literals, index)
         for kind, parts in task.constraints:
             if kind == "oneof" and len(parts) == 2 and all(p[0] == "atom" for p in parts):
                 p, q = parts[0][1], parts[1][1]
                 rules += [(0, (2 * p + 1,), (2 * q,)), (0, (2 * q + 1,), (2 * p,)),
                           (0, (2 * p,), (2 * q + 1,)), (0, (2 * q,), (2 * p + 1,))]
+                actions += [None] * 4
         goal = _dnf(task.goal)
         terms = goal if goal is not None else [()]
-        self.parts = self._components(rules, terms[0], goal_literal, space.relevant) \
-            if len(terms) == 1 else [_Relaxation(
-                [*rules, *((0, t, (goal_literal,)) for t in terms)], goal_literal,
-                space.relevant)]
+        if len(terms) == 1:
+            self.parts = self._components(rules, actions, terms[0], goal_literal,
+                                          space.relevant)
+        else:
+            self.parts = [_Relaxation([*rules, *((0, t, (goal_literal,)) for t in terms)],
+                                      goal_literal, space.relevant,
+                                      [*actions, *(None for _ in terms)])]
         self.changeable = space.changeable
         self.cache: dict[Belief, float] = {}
+        self.first: dict[Belief, int] = {}  # the relaxed plan's first literals
+        #: per action index, the literals its relaxed rules give (one bit layout for all)
+        self.gives: dict[int, int] = {}
+        for part in self.parts:
+            for action, own in part.gives.items():
+                self.gives[action] = self.gives.get(action, 0) | own
         self.computed = 0  # beliefs evaluated (not answered from the cache)
         self.seconds = 0.0  # [s] spent evaluating them
 
     @staticmethod
-    def _components(rules: list[Rule], goal: tuple[int, ...], goal_literal: int,
-                    relevant: int) -> list[_Relaxation]:
+    def _components(rules: list[Rule], actions: list[int | None], goal: tuple[int, ...],
+                    goal_literal: int, relevant: int) -> list[_Relaxation]:
         """One relaxation per group of linked literals that holds goal literals."""
         linked = Components()
         for _, pre, effects in rules:
@@ -264,9 +384,10 @@ class RelaxedPlanHeuristic:
             atoms = 0
             for literal in {*(x for x in linked.parent if find(x) == root), *goals}:
                 atoms |= 1 << (literal // 2)
-            own = [r for r in rules if find((*r[1], *r[2])[0]) == root]
-            parts.append(_Relaxation([*own, (0, tuple(goals), (goal_literal,))],
-                                     goal_literal, atoms & relevant))
+            own = [n for n, r in enumerate(rules) if find((*r[1], *r[2])[0]) == root]
+            parts.append(_Relaxation([*(rules[n] for n in own), (0, tuple(goals), (goal_literal,))],
+                                     goal_literal, atoms & relevant,
+                                     [*(actions[n] for n in own), None]))
         return parts
 
     def lower_bound(self, belief: Belief) -> float:
@@ -284,7 +405,12 @@ class RelaxedPlanHeuristic:
                     for part in self.parts), default=0.0)
 
     def __call__(self, belief: Belief) -> float:
-        """An estimate of the actions still needed; ``inf`` only for a proven dead end."""
+        """An estimate of the actions still needed; ``inf`` only for a proven dead end.
+
+        The size of the knowledge-level relaxed plan (:meth:`_Relaxation.relaxed_plan`,
+        summed over components); where the knowledge relaxation cannot reach the goal,
+        ``h_add`` over possibility literals, which decides dead ends.
+        """
         cached = self.cache.get(belief)
         if cached is not None:
             return cached
@@ -292,15 +418,32 @@ class RelaxedPlanHeuristic:
         every, some = self.space.masks(belief)
         keep = self.space.keep(belief)
         value = 0.0
-        for knowledge in (True, False):  # knowledge first; possibility decides dead ends
+        first = 0
+        for part in self.parts:
+            size, part_first = part.relaxed_plan(every, some, keep, self.changeable)
+            value += size
+            if value == INFINITY:
+                break
+            first |= part_first
+        if value == INFINITY:  # possibility decides dead ends
+            first = 0
             value = 0.0
             for part in self.parts:
-                value += part.value(every, some, keep, knowledge, self.changeable)
+                value += part.value(every, some, keep, False, self.changeable)
                 if value == INFINITY:
                     break
-            if value < INFINITY:
-                break
         self.cache[belief] = value
+        self.first[belief] = first
         self.computed += 1  # per-call figures for `carebook bench planner`
         self.seconds += time.perf_counter() - started
         return value
+
+    def helpful(self, belief: Belief, action: int) -> bool:
+        """Is ``action`` (an index) one of FF's helpful actions in ``belief``?
+
+        True if a relaxed rule of it gives a literal the relaxed plan reaches first
+        (Hoffmann & Nebel 2001, section 5.1; :meth:`_Relaxation.relaxed_plan`).
+        """
+        if belief not in self.first:
+            self(belief)
+        return bool(self.gives.get(action, 0) & self.first[belief])

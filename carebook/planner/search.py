@@ -124,6 +124,12 @@ class _AndOrSearch:
 
     # -- weak plans --------------------------------------------------------------------
     def weak_plan(self, start: Belief) -> list[Step] | None:
+        steps = self._weak_plan(start, helpful_only=True)
+        if steps is None and start not in self.dead:
+            steps = self._weak_plan(start, helpful_only=False)
+        return steps
+
+    def _weak_plan(self, start: Belief, helpful_only: bool) -> list[Step] | None:
         """A* from ``start`` to the goal or a solved belief, choosing sensing outcomes.
 
         The cost ``g`` of a path counts one per action plus, for every outcome it does
@@ -165,6 +171,8 @@ class _AndOrSearch:
                 self.height_cut = True
                 continue
             for index, children in self.successors(belief):
+                if helpful_only and not self.h.helpful(belief, index):
+                    continue
                 splits = sensed[belief] + (children[0] is not children[-1])
                 values = []
                 for child in children:
