@@ -10,6 +10,7 @@ from test_planner_properties import parsed, problems
 
 from carebook.planner import PlannerOptions, ground, plan, validate
 from carebook.planner.belief import BeliefSpace
+from carebook.planner.classics import CLASSICS
 from carebook.planner.families import FAMILIES
 from carebook.planner.heuristic import RelaxedPlanHeuristic
 from carebook.planner.masks import bits
@@ -121,3 +122,46 @@ def test_complete_graph_find_person_plans_validate_and_expand_a_few_beliefs_per_
         assert graph.height() == 2 * rooms - 1  # look, move, look, ..., remind
         # the sensing split is weighed like h: not every move of the plateau first
         assert graph.stats["expanded"] <= 3 * rooms
+
+
+FORK = ("""(define (domain fork) (:requirements :strips)
+  (:predicates (p) (q) (g1) (g2))
+  (:action make_p :effect (p))
+  (:action make_q :effect (q))
+  (:action use_p_once :precondition (p) :effect (g1))
+  (:action use_p_twice :precondition (p) :effect (g2)))""",
+        """(define (problem fork_1) (:domain fork) (:init) (:goal (and (g1) (g2))))""")
+
+
+def test_relaxed_plan_pays_a_shared_precondition_once_and_names_the_helpful_action():
+    space = BeliefSpace(ground(*parsed(FORK)))
+    heuristic = RelaxedPlanHeuristic(space)
+    every, some = space.masks(space.initial)
+    keep = space.keep(space.initial)
+    (part,) = heuristic.parts
+    assert part.value(every, some, keep, True, space.changeable) == 4  # h_add: p twice
+    assert heuristic(space.initial) == 3  # make_p, use_p_once, use_p_twice
+    names = {a.name: i for i, a in enumerate(space.task.actions)}
+    assert heuristic.helpful(space.initial, names["make_p"])
+    assert not heuristic.helpful(space.initial, names["make_q"])  # applicable, useless
+
+
+def test_a_goal_fact_lost_for_good_in_one_world_is_a_dead_end():
+    domain, problem = CLASSICS["medpks"].instance(3)
+    space = BeliefSpace(ground(domain, problem))
+    heuristic = RelaxedPlanHeuristic(space)
+    names = {a.name: i for i, a in enumerate(space.task.actions)}
+    (child,), = [c for i, c in space.successors(space.initial)
+                 if i == names["medicate illness_1"]]
+    _, some = space.masks(child)
+    assert some >> space.task.atom_index["dead"] & 1  # the worlds it was not illness 1
+    assert heuristic(child) == math.inf and heuristic.lower_bound(child) == math.inf
+    assert heuristic(space.initial) < math.inf
+
+
+def test_grid_is_solved_expanding_about_one_belief_per_plan_node():
+    domain, problem = CLASSICS["grid"].instance(5)
+    graph = plan(domain, problem, PlannerOptions(time_limit=math.inf))
+    assert graph.solved and validate(graph, domain, problem)
+    # h_add and every successor: 5,615 beliefs expanded for 352 plan nodes
+    assert graph.stats["expanded"] <= 2 * len(graph.nodes)

@@ -400,6 +400,8 @@ class RelaxedPlanHeuristic:
         at least that world's classical distance.  ``inf`` only for a proven dead end.
         """
         every, some = self.space.masks(belief)
+        if self.goal_lost(every, some):
+            return INFINITY
         keep = self.space.keep(belief)
         return max((part.value(every, some, keep, False, self.changeable, additive=False)
                     for part in self.parts), default=0.0)
@@ -417,6 +419,17 @@ class RelaxedPlanHeuristic:
         started = time.perf_counter()
         every, some = self.space.masks(belief)
         keep = self.space.keep(belief)
+        value, first = self._estimate(every, some, keep)
+        self.cache[belief] = value
+        self.first[belief] = first
+        self.computed += 1  # per-call figures for `carebook bench planner`
+        self.seconds += time.perf_counter() - started
+        return value
+
+    def _estimate(self, every: int, some: int, keep: int) -> tuple[float, int]:
+        """``(value, first literals)`` of a belief's masks (see :meth:`__call__`)."""
+        if self.goal_lost(every, some):
+            return INFINITY, 0
         value = 0.0
         first = 0
         for part in self.parts:
@@ -425,18 +438,29 @@ class RelaxedPlanHeuristic:
             if value == INFINITY:
                 break
             first |= part_first
-        if value == INFINITY:  # possibility decides dead ends
-            first = 0
-            value = 0.0
-            for part in self.parts:
-                value += part.value(every, some, keep, False, self.changeable)
-                if value == INFINITY:
-                    break
-        self.cache[belief] = value
-        self.first[belief] = first
-        self.computed += 1  # per-call figures for `carebook bench planner`
-        self.seconds += time.perf_counter() - started
-        return value
+        if value < INFINITY:
+            return value, first
+        value = 0.0  # possibility decides dead ends
+        for part in self.parts:
+            value += part.value(every, some, keep, False, self.changeable)
+            if value == INFINITY:
+                break
+        return value, 0
+
+    def goal_lost(self, every: int, some: int) -> bool:
+        """Is a goal literal false in some world for good (a proven dead end)?
+
+        A goal fluent false in some world that no action adds, or true in some world
+        that no action deletes: that world never reaches the goal, and a plan must reach
+        it in every world.  Neither relaxation sees it -- each literal is judged over all
+        worlds at once -- so medicating blindly in medpks looked one step from the goal.
+        """
+        literals = self.space.goal_literals
+        if literals is None:
+            return False
+        positive, negative = literals
+        deleted, added = self.changeable
+        return bool(positive & ~every & ~added or negative & some & ~deleted)
 
     def helpful(self, belief: Belief, action: int) -> bool:
         """Is ``action`` (an index) one of FF's helpful actions in ``belief``?
