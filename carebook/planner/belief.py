@@ -15,10 +15,11 @@ reads an uncertain fluent (the effect's fluents then depend on it).  Nothing els
 correlate two fluents: an unconditional effect sets a fluent alike in every world, and a
 sensing action only selects worlds.  So the product form is exact, not an approximation.
 
-*Relevance* drops what cannot matter (Bonet & Geffner's relevance analysis, as used by
-Contingent-FF's and K-planner's reductions): a fluent is tracked only if the goal, the
-precondition or an effect condition of an action that can change a tracked fluent, or an
-observation correlated with a tracked fluent reads it.  It is recomputed as goals are
+*Relevance* (:mod:`~carebook.planner.relevance`) drops what cannot matter (Bonet &
+Geffner's relevance analysis, as used by Contingent-FF's and K-planner's reductions): a
+fluent is tracked only if the goal, the precondition or an effect condition of an action
+that can change a tracked fluent, or an observation correlated with a tracked fluent
+reads it.  It is recomputed as goals are
 reached for good: a goal fact that holds in every world and that no action can undo frees
 every fluent that only served it, so "medication 3 was taken" and "the caregiver was
 called about medication 3" become the same belief once medication 3 is handled.  That
@@ -38,7 +39,8 @@ from carebook.planner.grounding import (
     GroundTask,
     holds,
 )
-from carebook.planner.masks import Components, atom_mask, atom_mask_all, bits, literal_masks
+from carebook.planner.masks import Components, atom_mask, bits, literal_masks
+from carebook.planner.relevance import Relevance
 from carebook.planner.worlds import initial_groups_of
 
 #: ``(known, groups)``: a bit mask and one frozenset of partial worlds per group
@@ -77,8 +79,8 @@ class BeliefSpace:
         The grounded task.
     deadline
         A :func:`time.perf_counter` value: building the space, and each later relevance
-        fixpoint (:meth:`relevance`), stops past it with :class:`BeliefSpaceTimeoutError`.
-        The clock is read at the first and then every
+        fixpoint (``relevance``, :meth:`Relevance.relevance`), stops past it with
+        :class:`BeliefSpaceTimeoutError`.  The clock is read at the first and then every
         :data:`~carebook.planner.grounding.CLOCK_EVERY` actions visited, as grounding
         does.  ``None``: no limit.
     """
@@ -88,40 +90,12 @@ class BeliefSpace:
         self._tick = Countdown(deadline, lambda: BeliefSpaceTimeoutError(
             "building the belief space passed the deadline"), time.perf_counter).tick
         actions = task.actions
-        self.goal_mask = atom_mask(task.goal)
-        self.goal_literals = literal_masks(task.goal)
-        unknown_mask = sum(1 << a for a in task.unknown)
-        uncertain = unknown_mask
-        changed = True
-        while changed:  # fluents that a condition on an uncertain fluent may change
-            changed = False
-            for action in actions:
-                self._tick()
-                for effect in action.effects:
-                    touched = effect.add | effect.delete
-                    if atom_mask(effect.condition) & uncertain and touched & ~uncertain:
-                        uncertain |= touched
-                        changed = True
-        self.uncertain = uncertain
-        clauses = [atom_mask_all(parts) & uncertain for _, parts in task.constraints]
-        wide = Components()  # every coupling: used for relevance of observations
-        for mask in clauses:
-            wide.union(mask)
-        for action in actions:
-            self._tick()
-            for effect in action.effects:
-                reads = atom_mask(effect.condition) & uncertain
-                if reads:
-                    wide.union(reads | effect.add | effect.delete)
-        roots = wide.members(uncertain)
-        self._wide = {atom: roots[wide.find(atom)] for atom in bits(uncertain)}
-        deleted = added = 0
-        for action in actions:
-            for effect in action.effects:
-                deleted |= effect.delete
-                added |= effect.add
-        self.changeable = (deleted, added)  # fluents some action deletes, adds
-        self._relevance: dict[int, tuple[int, tuple[int, ...]]] = {}
+        analysis = Relevance(task, self._tick)
+        self.goal_mask, self.goal_literals = analysis.goal_mask, analysis.goal_literals
+        self.uncertain, self.changeable = analysis.uncertain, analysis.changeable
+        self.relevance = analysis.relevance
+        self.reached_for_good = analysis.reached_for_good
+        uncertain, clauses = self.uncertain, analysis.clauses
         self._triggers: dict[int, tuple[list[int], dict[int, list[int]], int]] = {}
         self.relevant = self.relevance(0)[0]
         # -- the groups actually tracked --------------------------------------------
@@ -136,8 +110,8 @@ class BeliefSpace:
                 if reads and touched & self.relevant:
                     narrow.union(reads | touched)
         self.group_masks, initial_groups, self.contradictory = initial_groups_of(
-            task.base, unknown_mask, task.constraints, clauses, narrow.members(uncertain),
-            self.relevant, self._tick)
+            task.base, analysis.unknown_mask, task.constraints, clauses,
+            narrow.members(uncertain), self.relevant, self._tick)
         self.group_of = {a: g for g, mask in enumerate(self.group_masks) for a in bits(mask)}
         self.grouped = sum(self.group_masks)
         self.known_mask = self.relevant & ~self.grouped
@@ -146,54 +120,6 @@ class BeliefSpace:
         self._masks: dict[Belief, tuple[int, int]] = {}
         self.initial: Belief = self.canonical(
             (task.base & self.known_mask, tuple(initial_groups)), self.relevant)
-
-    # -- relevance -------------------------------------------------------------------
-    def relevance(self, reached: int) -> tuple[int, tuple[int, ...]]:
-        """``(tracked fluents, relevant action indices)`` once ``reached`` goals hold for good.
-
-        A fixpoint: start from the goal fluents not yet reached for good; an action is
-        relevant if an effect may change a tracked fluent or if it observes a fluent
-        correlated with one; its precondition, its observation and the conditions of
-        those effects are then tracked too.
-        """
-        cached = self._relevance.get(reached)
-        if cached is not None:
-            return cached
-        tracked = self.goal_mask & ~reached
-        relevant: dict[int, None] = {}
-        changed = True
-        while changed:
-            changed = False
-            for index, action in enumerate(self.task.actions):
-                self._tick()
-                grown = tracked
-                hit = False
-                for effect in action.effects:
-                    if (effect.add | effect.delete) & tracked:
-                        hit = True
-                        grown |= atom_mask(effect.condition)
-                if action.observe is not None and self._wide.get(
-                        action.observe, 1 << action.observe) & tracked:
-                    hit = True
-                if hit:
-                    relevant[index] = None
-                    grown |= atom_mask(action.precondition)
-                    if action.observe is not None:
-                        grown |= 1 << action.observe
-                if grown != tracked:
-                    tracked = grown
-                    changed = True
-        result = (tracked | self.goal_mask, tuple(sorted(relevant)))
-        self._relevance[reached] = result
-        return result
-
-    def reached_for_good(self, and_mask: int, or_mask: int) -> int:
-        """Goal literals that hold in every world and that no action can undo."""
-        if self.goal_literals is None:
-            return 0
-        positive, negative = self.goal_literals
-        deleted, added = self.changeable
-        return (and_mask & positive & ~deleted) | (~or_mask & negative & ~added)
 
     # -- compiling -------------------------------------------------------------------
     def _compile(self, index: int, action: GroundAction) -> CompiledAction:
