@@ -12,8 +12,6 @@ from __future__ import annotations
 import heapq
 import math
 
-from carebook.planner.masks import bits
-
 INFINITY = math.inf
 
 Rule = tuple[int, tuple[int, ...], tuple[int, ...]]  # (cost, needed literals, given literals)
@@ -77,6 +75,15 @@ class Relaxation:
             for literal in pre:
                 self.by_literal.setdefault(literal, []).append(number)
         self.unary = {literal: tuple(masks.items()) for literal, masks in unary.items()}
+        # the same two indices as lists over the bit layout (a list index is cheaper
+        # than a dictionary look-up in the inner loop)
+        width = 2 * shift + 1
+        self.unary_at: list[tuple[tuple[int, int], ...]] = [()] * width
+        for literal, pairs in self.unary.items():
+            self.unary_at[literal] = pairs
+        self.multi_at: list[tuple[int, ...]] = [()] * width
+        for literal, numbers in self.by_literal.items():
+            self.multi_at[literal] = tuple(numbers)
         self.free_rules = [n for n, need in enumerate(self.needs) if need == 0]
         self.least_step = min(self.steps, default=0)  # 0 with a oneof's free rules
         self.needed = sum(1 << literal for literal in {*self.by_literal, *self.unary})
@@ -197,7 +204,8 @@ class Relaxation:
         With ``sources`` and ``levels``: record, per cost, which rule put which literals
         in that bucket, and the literals settled at each cost (for :meth:`_extract`).
         """
-        steps, effects, by_literal = self.steps, self.effects, self.by_literal
+        steps, effects = self.steps, self.effects
+        unary_at, multi_at = self.unary_at, self.multi_at
         waiting = list(self.needs)
         paid = [0] * len(steps)
         allowed = ~blocked
@@ -211,7 +219,7 @@ class Relaxation:
         heapq.heapify(keys)
         done = 0
         goal = 1 << 2 * self.shift
-        needed, unary, no_rules = self.needed, self.unary, ()
+        needed = self.needed
         while keys:
             cost = heapq.heappop(keys)
             while True:  # zero-cost rules may add to the bucket being settled
@@ -223,41 +231,40 @@ class Relaxation:
                 if fresh & goal:
                     return cost
                 done |= fresh
+                open_ = allowed & ~done  # what may still be gained
                 # nothing settled from now on can reach the goal for less than this
                 soonest = cost + self.least_step
-                for literal in bits(fresh & needed):
-                    for step, mask in unary.get(literal, no_rules):
-                        gained = mask & allowed & ~done
+                left = fresh & needed
+                while left:  # each settled literal, lowest first
+                    low = left & -left
+                    left ^= low
+                    literal = low.bit_length() - 1
+                    fired: list[tuple[int, int, object]] = []
+                    for step, mask in unary_at[literal]:
+                        gained = mask & open_
                         if gained:
-                            total = cost + step
-                            if sources is not None:
-                                sources.setdefault(total, []).append((gained, (literal, step)))
-                            if gained & goal and total <= soonest:
-                                if levels is not None:
-                                    levels.append((total, goal))
-                                return total
-                            if total not in buckets:
-                                buckets[total] = 0
-                                if total != cost:
-                                    heapq.heappush(keys, total)
-                            buckets[total] |= gained
-                    for number in by_literal.get(literal, no_rules):
-                        paid[number] = paid[number] + cost if additive \
-                            else max(paid[number], cost)
+                            fired.append((cost + step, gained, (literal, step)))
+                    for number in multi_at[literal]:
+                        if additive:
+                            paid[number] += cost
+                        elif cost > paid[number]:
+                            paid[number] = cost
                         waiting[number] -= 1
                         if waiting[number] == 0:
-                            total = paid[number] + steps[number]
-                            gained = effects[number] & allowed & ~done
+                            gained = effects[number] & open_
                             if gained:
-                                if sources is not None:
-                                    sources.setdefault(total, []).append((gained, number))
-                                if gained & goal and total <= soonest:
-                                    if levels is not None:
-                                        levels.append((total, goal))
-                                    return total
-                                if total not in buckets:
-                                    buckets[total] = 0
-                                    if total != cost:
-                                        heapq.heappush(keys, total)
-                                buckets[total] |= gained
+                                fired.append((paid[number] + steps[number], gained, number))
+                    for total, gained, ref in fired:
+                        if sources is not None:
+                            sources.setdefault(total, []).append((gained, ref))
+                        if gained & goal and total <= soonest:
+                            if levels is not None:
+                                levels.append((total, goal))
+                            return total
+                        if total not in buckets:
+                            buckets[total] = gained
+                            if total != cost:
+                                heapq.heappush(keys, total)
+                        else:
+                            buckets[total] |= gained
         return INFINITY
