@@ -123,6 +123,8 @@ class RelaxedPlanHeuristic:
         self.changeable = space.changeable
         self.cache: dict[Belief, float] = {}
         self.first: dict[Belief, int] = {}  # the relaxed plan's first literals
+        #: beliefs whose knowledge relaxation misses the goal (a possibility estimate)
+        self.blind: set[Belief] = set()
         #: per action index, the literals its relaxed rules give (one bit layout for all)
         self.gives: dict[int, int] = {}
         for part in self.parts:
@@ -185,12 +187,19 @@ class RelaxedPlanHeuristic:
         value, first = self._estimate(every, some, keep)
         self.cache[belief] = value
         self.first[belief] = first
+        if first < 0:  # the knowledge relaxation missed: the value is possibility's
+            self.first[belief] = 0
+            self.blind.add(belief)
         self.computed += 1  # per-call figures for `carebook bench planner`
         self.seconds += time.perf_counter() - started
         return value
 
     def _estimate(self, every: int, some: int, keep: int) -> tuple[float, int]:
-        """``(value, first literals)`` of a belief's masks (see :meth:`__call__`)."""
+        """``(value, first literals)`` of a belief's masks (see :meth:`__call__`).
+
+        First literals ``-1``: the knowledge relaxation missed the goal, the value is
+        possibility's ``h_add``.
+        """
         if self.goal_lost(every, some):
             return INFINITY, 0
         value = 0.0
@@ -207,8 +216,8 @@ class RelaxedPlanHeuristic:
         for part in self.parts:
             value += part.value(every, some, keep, False, self.changeable)
             if value == INFINITY:
-                break
-        return value, 0
+                return value, 0
+        return value, -1  # finite, but only possibility's estimate
 
     def goal_lost(self, every: int, some: int) -> bool:
         """Is a goal literal false in some world for good (a proven dead end)?

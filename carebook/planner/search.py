@@ -169,18 +169,33 @@ class _AndOrSearch:
         order = itertools.count()
         queue = [(WEIGHT * h0, h0, 0, next(order), start)]
         closed: set[Belief] = set()
+        pending: set[Belief] = set()  # pushed with their parent's value, not evaluated
         while queue:
-            belief = heapq.heappop(queue)[-1]
+            _, guess, _, _, belief = heapq.heappop(queue)
             if belief in closed:
                 continue
             if belief is not start and self.terminal(belief):
                 return self._path(start, belief, came)
+            if belief in pending:  # lazy evaluation: now it is taken, evaluate it
+                pending.discard(belief)
+                value = self.h(belief)
+                if value == INFINITY:
+                    self.dead.add(belief)
+                    continue
+                if value > guess:  # back in the queue at its own value
+                    heapq.heappush(queue, (cost[belief] + WEIGHT * value, value,
+                                           sensed[belief], next(order), belief))
+                    continue
             closed.add(belief)
             self.tick()
             below = depth[belief] + 1
             if self.options.max_height is not None and below > self.options.max_height:
                 self.height_cut = True
                 continue
+            # no relaxed plan to follow (only possibility's estimate): children wait with
+            # this belief's value and are evaluated when taken
+            lazy = not helpful_only and belief in self.h.blind
+            guess = self.h(belief)
             for index, children in self.successors(belief):
                 if helpful_only and not self.h.helpful(belief, index):
                     continue
@@ -189,8 +204,15 @@ class _AndOrSearch:
                 for child in children:
                     if time.perf_counter() > self.deadline:  # one belief may have
                         raise _LimitReachedError(f"{_time_limit(self.options)} reached")
-                    value = 0 if self.terminal(child) else (  # thousands of children
-                        INFINITY if child in self.dead else self.h(child))
+                    if self.terminal(child):
+                        value = 0.0
+                    elif child in self.dead:  # thousands of children
+                        value = INFINITY
+                    elif lazy and child not in self.h.cache:
+                        value = guess
+                        pending.add(child)
+                    else:
+                        value = self.h(child)
                     if value == INFINITY:
                         self.dead.add(child)
                         break
