@@ -64,9 +64,22 @@ Measured with cProfile on this machine class (2 cores; ``--profile`` prints it a
   trigger fluent per action (only the 80 actions of the robot's room are tried).  Before:
   858 beliefs expanded for 40 rooms (the sensing split's extra work, weighed at full
   weight, put every move of the plateau before the first look) and 12-26 s; 80 rooms
-  did not finish in 120 s.  Now the heuristic is ~2/3 of the time.
-* Every whole-process figure carries ~0.15-0.3 s of interpreter start-up, imports and
-  the lark grammar.
+  did not finish in 120 s.  Now the heuristic is ~2/3 of the time.  With the relaxed
+  plan's helpful actions tried first, 238 heuristic calls (one per plan node) instead
+  of 12,720: 1.1 s of CPU whole process.
+* grid 5 (10 locks of unknown shape): trying every successor, 5,615 beliefs expanded
+  and 9,190 heuristic calls for 352 plan nodes -- walking back for the other key looks
+  like climbing to ``h_add``, which pays a shared step once per goal, so the search
+  flooded the plateau.  With FF's helpful actions (the relaxed plan's first steps)
+  tried first, 154 beliefs and 167 calls; the time is now the relaxation itself (~0.4-1
+  ms a call on grid 5-7, every literal settled because the goal is the farthest
+  corner).
+* medpks N: the knowledge relaxation cannot reach the goal (it cannot tell which
+  illness a stain shows), so possibility's estimate guides; medicating blindly is a
+  dead end (``dead`` in some world, and nothing deletes it) and the children of such
+  beliefs are evaluated only when taken.
+* Every whole-process figure carries ~0.17 s of CPU of interpreter start-up, imports and
+  the lark grammar (the floor: ``python -c pass`` 0.03 s in this virtualenv).
 """
 __doc__ = __doc__.format(profile_note=PROFILE_NOTE)
 

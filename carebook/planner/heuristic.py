@@ -10,13 +10,12 @@ except an outcome that is false in every world of the belief and that no action 
 make true.  A two-member ``oneof`` adds the rules ``K not p -> K q`` and
 ``K p -> K not q``.
 
-The estimate is the size of the relaxed plan read back from ``h_add``'s best supporters
-(``h_FF``: Hoffmann & Nebel 2001), which pays a literal that several steps need once --
-``h_add`` pays it for each, so walking back to fetch a key in ``grid`` looked like
-climbing and the weak-plan search flooded the plateau (5,615 beliefs expanded for grid 5
-against 142).  The relaxed plan's first steps name FF's *helpful actions*, which the
-search tries first (:mod:`carebook.planner.search`).  The engine -- merged rules, bit
-masks, a bucket queue -- is :mod:`carebook.planner.relaxation`.
+The relaxed plan behind ``h_add``'s value is read back from its best supporters
+(Hoffmann & Nebel 2001); its first steps name FF's *helpful actions*, which the search
+tries first (:mod:`carebook.planner.search`): in ``grid`` walking back for the other key
+looks like climbing to ``h_add``, and without them the weak-plan search flooded the
+plateau in every direction (5,615 beliefs expanded for grid 5 against 154).  The engine
+-- merged rules, bit masks, a bucket queue -- is :mod:`carebook.planner.relaxation`.
 
 The knowledge relaxation cannot reason by cases, so it may call a solvable belief
 hopeless.  It is therefore only a guide; dead ends are decided by the same relaxation run
@@ -174,9 +173,10 @@ class RelaxedPlanHeuristic:
     def __call__(self, belief: Belief) -> float:
         """An estimate of the actions still needed; ``inf`` only for a proven dead end.
 
-        The size of the knowledge-level relaxed plan (:meth:`Relaxation.relaxed_plan`,
-        summed over components); where the knowledge relaxation cannot reach the goal,
-        ``h_add`` over possibility literals, which decides dead ends.
+        ``h_add`` over knowledge literals, summed over components (with the relaxed
+        plan's first literals kept for :meth:`helpful`); where the knowledge relaxation
+        cannot reach the goal, ``h_add`` over possibility literals, which decides dead
+        ends.
         """
         cached = self.cache.get(belief)
         if cached is not None:

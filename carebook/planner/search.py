@@ -20,9 +20,9 @@ McIlraith & Belle 2014).  This search follows that route inside the AO* family (
    so equal beliefs are one node) and one AND connector per useful action.
 2. An *open* belief -- the root, or an outcome of a sensing step not handled yet -- is
    expanded by a *weak plan*: A* over beliefs on the all-outcomes determinisation (the
-   search picks each sensing outcome), guided by the relaxed plan on knowledge literals
-   (``h_FF``, :mod:`~carebook.planner.heuristic`) and trying its helpful actions first,
-   ending at the goal or at any belief already
+   search picks each sensing outcome), guided by ``h_add`` on knowledge literals
+   (:mod:`~carebook.planner.heuristic`) and trying the relaxed plan's helpful actions
+   first, ending at the goal or at any belief already
    **solved** (AO*'s SOLVED label: a node all of whose plan leads to the goal).  Reusing
    solved beliefs is what merges branches into a DAG.
 3. The weak plan's steps become the marked connectors of the partial solution graph; the
@@ -132,7 +132,7 @@ class _AndOrSearch:
         :meth:`~carebook.planner.heuristic.RelaxedPlanHeuristic.helpful`); FF prunes the
         same way and falls back to a complete search when that fails, as here -- so
         pruning never turns a solvable belief into a dead one.  On grid 5 it cuts the
-        beliefs expanded from 889 to 142 (the plateau of walking back for a key is
+        beliefs expanded from 5,615 to 154 (the plateau of walking back for a key is
         crossed along the relaxed plan's moves, not in every direction).
         """
         steps = self._weak_plan(start, helpful_only=True)
