@@ -165,3 +165,13 @@ def test_grid_is_solved_expanding_about_one_belief_per_plan_node():
     assert graph.solved and validate(graph, domain, problem)
     # every successor (not the helpful actions first): 5,615 beliefs for 352 plan nodes
     assert graph.stats["expanded"] <= 2 * len(graph.nodes)
+
+
+def test_children_of_a_belief_only_possibility_guides_are_evaluated_when_taken():
+    domain, problem = CLASSICS["medpks"].instance(20)
+    graph = plan(domain, problem, PlannerOptions(time_limit=math.inf))
+    assert graph.solved and validate(graph, domain, problem)
+    assert graph.height() == 21  # stain test, then inspect and medicate one by one
+    # the knowledge relaxation cannot tell which illness a stain shows, so possibility's
+    # estimate guides: evaluating every child when it is made took 496 evaluations
+    assert graph.stats["heuristic_calls"] <= 350
