@@ -12,6 +12,13 @@ import json
 from collections import deque
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, TypeVar
+
+if TYPE_CHECKING:
+    from carebook.planner.grounding import GroundTask
+
+#: a belief of either planner (factored in the search, explicit in the reference planner)
+B = TypeVar("B")
 
 GOAL = "goal"
 STATUSES = ("solved", "unsolvable", "timeout")
@@ -287,3 +294,37 @@ class PlanGraph:
                        in zip(x.successors(), y.successors(), strict=True))
 
         return match(self.root, other.root)
+
+
+def number_plan(task: GroundTask, root: B, is_goal: Callable[[B], bool],
+                chosen: Callable[[B], tuple[int, tuple[B, ...]]]
+                ) -> tuple[str, dict[str, PlanNode]]:
+    """Number the beliefs of a plan breadth-first from ``root`` into plan nodes.
+
+    ``chosen(belief)`` is the plan's step there: an action index of ``task`` and its
+    children (two for sensing, true first); a goal belief becomes ``"goal"``.
+    """
+    ids: dict[B, str] = {}
+    order: list[B] = []
+
+    def ident(belief: B) -> str:
+        if is_goal(belief):
+            return GOAL
+        if belief not in ids:
+            ids[belief] = f"n{len(ids)}"
+            order.append(belief)
+        return ids[belief]
+
+    root_id = ident(root)
+    nodes: dict[str, PlanNode] = {}
+    for belief in order:  # grows while it is read
+        index, children = chosen(belief)
+        action = task.actions[index]
+        node_id = ids[belief]
+        if action.observe is not None:
+            yes, no = (ident(c) for c in children)
+            nodes[node_id] = PlanNode(node_id, action.name, task.atom_name(action.observe),
+                                      yes, no)
+        else:
+            nodes[node_id] = PlanNode(node_id, action.name, next=ident(children[0]))
+    return root_id, nodes

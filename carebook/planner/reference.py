@@ -22,9 +22,9 @@ import math
 import time
 
 from carebook.pddl import Domain, Problem
-from carebook.planner.graph import PlanGraph, PlanNode
+from carebook.planner.graph import PlanGraph, PlanNode, number_plan
 from carebook.planner.grounding import GroundAction, GroundTask, apply_effects, ground, holds
-from carebook.planner.search import PlannerOptions, number_plan
+from carebook.planner.search import PlannerOptions
 
 Belief = frozenset[int]
 Edge = tuple[int, tuple[Belief, ...]]

@@ -46,13 +46,11 @@ from __future__ import annotations
 import heapq
 import itertools
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TypeVar
 
 from carebook.pddl import Domain, Problem
 from carebook.planner.belief import Belief, BeliefSpace, BeliefSpaceTimeoutError
-from carebook.planner.graph import GOAL, PlanGraph, PlanNode
+from carebook.planner.graph import PlanGraph, PlanNode, number_plan
 from carebook.planner.grounding import GroundingTimeoutError, GroundTask, ground
 from carebook.planner.heuristic import INFINITY, RelaxedPlanHeuristic
 
@@ -60,8 +58,6 @@ from carebook.planner.heuristic import INFINITY, RelaxedPlanHeuristic
 Connector = tuple[int, tuple[Belief, ...]]
 #: one step of a weak plan: belief, action, children, the child the plan follows
 Step = tuple[Belief, int, tuple[Belief, ...], Belief]
-#: a belief of either planner (factored here, explicit in the reference planner)
-B = TypeVar("B")
 #: weight of the heuristic in the weak-plan search (``g + WEIGHT * h``)
 WEIGHT = 3.0
 #: weight of a split's estimated extra work in a weak plan's cost (see weak_plan)
@@ -318,40 +314,6 @@ class _AndOrSearch:
                 return False
             tips = self.open_tips(root)
         return True
-
-
-def number_plan(task: GroundTask, root: B, is_goal: Callable[[B], bool],
-                chosen: Callable[[B], tuple[int, tuple[B, ...]]]
-                ) -> tuple[str, dict[str, PlanNode]]:
-    """Number the beliefs of a plan breadth-first from ``root`` into plan nodes.
-
-    ``chosen(belief)`` is the plan's step there: an action index of ``task`` and its
-    children (two for sensing, true first); a goal belief becomes ``"goal"``.
-    """
-    ids: dict[B, str] = {}
-    order: list[B] = []
-
-    def ident(belief: B) -> str:
-        if is_goal(belief):
-            return GOAL
-        if belief not in ids:
-            ids[belief] = f"n{len(ids)}"
-            order.append(belief)
-        return ids[belief]
-
-    root_id = ident(root)
-    nodes: dict[str, PlanNode] = {}
-    for belief in order:  # grows while it is read
-        index, children = chosen(belief)
-        action = task.actions[index]
-        node_id = ids[belief]
-        if action.observe is not None:
-            yes, no = (ident(c) for c in children)
-            nodes[node_id] = PlanNode(node_id, action.name, task.atom_name(action.observe),
-                                      yes, no)
-        else:
-            nodes[node_id] = PlanNode(node_id, action.name, next=ident(children[0]))
-    return root_id, nodes
 
 
 def plan_task(task: GroundTask, options: PlannerOptions | None = None,

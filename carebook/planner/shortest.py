@@ -31,10 +31,10 @@ import time
 
 from carebook.pddl import Domain, Problem
 from carebook.planner.belief import Belief, BeliefSpace, BeliefSpaceTimeoutError
-from carebook.planner.graph import PlanGraph
+from carebook.planner.graph import PlanGraph, number_plan
 from carebook.planner.grounding import GroundingTimeoutError, GroundTask, ground
 from carebook.planner.heuristic import RelaxedPlanHeuristic
-from carebook.planner.search import PlannerOptions, number_plan, plan_task
+from carebook.planner.search import PlannerOptions, plan_task
 
 #: the measures ``--optimise`` accepts
 MEASURES = ("steps",)
