@@ -10,23 +10,32 @@ except an outcome that is false in every world of the belief and that no action 
 make true.  A two-member ``oneof`` adds the rules ``K not p -> K q`` and
 ``K p -> K not q``.
 
+The relaxed plan behind ``h_add``'s value is read back from its best supporters
+(Hoffmann & Nebel 2001); its first steps name FF's *helpful actions*, which the search
+tries first (:mod:`carebook.planner.search`): in ``grid`` walking back for the other key
+looks like climbing to ``h_add``, and without them the weak-plan search flooded the
+plateau in every direction (5,615 beliefs expanded for grid 5 against 154).  The engine
+-- merged rules, bit masks, a bucket queue -- is :mod:`carebook.planner.relaxation`.
+
 The knowledge relaxation cannot reason by cases, so it may call a solvable belief
 hopeless.  It is therefore only a guide; dead ends are decided by the same relaxation run
 over *possibility* literals (``p`` may be true in some world), which over-approximates
-every world's future and so never declares a solvable belief dead.
+every world's future and so never declares a solvable belief dead, and by a goal fact
+lost for good in some world (false there, and no action adds it), which the
+relaxations, judging each literal over all worlds at once, cannot see.
 """
 
 from __future__ import annotations
 
-import heapq
-import math
 import time
 
 from carebook.planner.belief import Belief, BeliefSpace
 from carebook.planner.grounding import Condition
 from carebook.planner.masks import Components, bits
+from carebook.planner.relaxation import INFINITY, Relaxation, Rule
 
-INFINITY = math.inf
+__all__ = ["INFINITY", "RelaxedPlanHeuristic"]
+
 _MAX_DISJUNCTS = 16
 
 
@@ -57,146 +66,6 @@ def _dnf(condition: Condition, negate: bool = False) -> list[tuple[int, ...]] | 
     return out
 
 
-Rule = tuple[int, tuple[int, ...], tuple[int, ...]]  # (cost, needed literals, given literals)
-
-
-class _Relaxation:
-    """``h_add`` / ``h_max`` (Bonet & Geffner 2001) over fixed rules, to one goal literal.
-
-    Made so a call does not pay for every ground action (issue 14):
-
-    * rules with the same cost and the same needed literals are merged into one whose
-      effects are the union (exact for both ``h_add`` and ``h_max``: such rules always
-      fire together at the same cost) -- the N-1 moves out of a room of a complete graph
-      are one rule;
-    * literals are bits of one integer and a rule's effects one mask, and the cost
-      buckets are masks (a Dial-style bucket queue over the integer costs, with lazy
-      deletion: a literal is settled by the first bucket that holds it), so firing a rule
-      is two integer operations whatever its number of effects.
-
-    A call therefore costs the literals it settles and the rules they complete, not the
-    ground actions.
-    """
-
-    def __init__(self, rules: list[Rule], goal_literal: int, atoms: int) -> None:
-        self.rules = rules
-        self.goal_literal = goal_literal
-        self.atoms = atoms  # the fluents whose literals this relaxation reads
-        # bit layout: fluent i's literal "i true" is bit i, "i false" bit i + shift
-        self.shift = shift = goal_literal // 2
-
-        def place(literal: int) -> int:
-            return literal if literal == goal_literal else literal // 2 + shift * (literal % 2)
-
-        merged: dict[tuple[int, tuple[int, ...]], int] = {}
-        for cost, pre, effects in rules:
-            key = (cost, tuple(sorted({place(literal) for literal in pre})))
-            mask = merged.get(key, 0)
-            for effect in effects:
-                mask |= 1 << place(effect)
-            merged[key] = mask
-        self.steps = [cost for cost, _ in merged]
-        self.effects = list(merged.values())
-        self.needs = [len(pre) for _, pre in merged]
-        # rules needing one literal fire as soon as it settles: one mask per (literal, cost)
-        unary: dict[int, dict[int, int]] = {}
-        self.by_literal: dict[int, list[int]] = {}  # the rules needing two or more
-        for number, (cost, pre) in enumerate(merged):
-            if len(pre) == 1:
-                masks = unary.setdefault(pre[0], {})
-                masks[cost] = masks.get(cost, 0) | self.effects[number]
-                continue
-            for literal in pre:
-                self.by_literal.setdefault(literal, []).append(number)
-        self.unary = {literal: tuple(masks.items()) for literal, masks in unary.items()}
-        self.free_rules = [n for n, need in enumerate(self.needs) if need == 0]
-        self.least_step = min(self.steps, default=0)  # 0 with a oneof's free rules
-        self.needed = sum(1 << literal for literal in {*self.by_literal, *self.unary})
-        self.cache: dict[tuple[int, int, int, bool, bool], float] = {}
-
-    def value(self, every: int, some: int, keep: int, knowledge: bool,
-              changeable: tuple[int, int], additive: bool = True) -> float:
-        """The cost of the goal literal in a belief (``every``/``some``/``keep`` masks).
-
-        ``knowledge``: start from what holds in every world (else from what holds in
-        some); ``changeable`` = (fluents some action deletes, fluents some action adds);
-        ``additive``: ``h_add`` (else ``h_max``, Bonet & Geffner 2001: a rule costs its
-        dearest precondition, so the value never exceeds a real plan's length).
-        """
-        mask = self.atoms
-        key = (every & mask, some & mask, keep & mask, knowledge, additive)
-        cached = self.cache.get(key)
-        if cached is not None:
-            return cached
-        deleted, added = changeable
-        tracked = keep & mask
-        if knowledge:  # K p where p holds in every world, K not p where in none
-            positive, negative = every & tracked, ~some & tracked
-        else:  # p where it holds in some world; both literals of an untracked fluent
-            loose = mask & ~keep
-            positive, negative = some & tracked | loose, ~every & tracked | loose
-        shift = self.shift
-        # no world can ever reach it: false now and nothing makes it true
-        blocked = tracked & ~some & ~added | (tracked & every & ~deleted) << shift
-        value = self.cache[key] = self._cost(positive | negative << shift, blocked, additive)
-        return value
-
-    def _cost(self, start: int, blocked: int, additive: bool = True) -> float:
-        """The goal's cost from the literals of ``start`` (masks of the bit layout)."""
-        steps, effects, by_literal = self.steps, self.effects, self.by_literal
-        waiting = list(self.needs)
-        paid = [0] * len(steps)
-        allowed = ~blocked
-        buckets: dict[int, int] = {0: start}
-        for number in self.free_rules:
-            cost = steps[number]
-            buckets[cost] = buckets.get(cost, 0) | effects[number] & allowed
-        keys = list(buckets)
-        heapq.heapify(keys)
-        done = 0
-        goal = 1 << 2 * self.shift
-        needed, unary, no_rules = self.needed, self.unary, ()
-        while keys:
-            cost = heapq.heappop(keys)
-            while True:  # zero-cost rules may add to the bucket being settled
-                fresh = buckets.pop(cost, 0) & ~done
-                if not fresh:
-                    break
-                if fresh & goal:
-                    return cost
-                done |= fresh
-                # nothing settled from now on can reach the goal for less than this
-                soonest = cost + self.least_step
-                for literal in bits(fresh & needed):
-                    for step, mask in unary.get(literal, no_rules):
-                        gained = mask & allowed & ~done
-                        if gained:
-                            total = cost + step
-                            if gained & goal and total <= soonest:
-                                return total
-                            if total not in buckets:
-                                buckets[total] = 0
-                                if total != cost:
-                                    heapq.heappush(keys, total)
-                            buckets[total] |= gained
-                    for number in by_literal.get(literal, no_rules):
-                        paid[number] = paid[number] + cost if additive \
-                            else max(paid[number], cost)
-                        waiting[number] -= 1
-                        if waiting[number] == 0:
-                            total = paid[number] + steps[number]
-                            gained = effects[number] & allowed & ~done
-                            if gained:
-                                if gained & goal and total <= soonest:
-                                    return total
-                                if total not in buckets:
-                                    buckets[total] = 0
-                                    if total != cost:
-                                        heapq.heappush(keys, total)
-                                buckets[total] |= gained
-        return INFINITY
-
-
 class RelaxedPlanHeuristic:
     """``h_add`` over knowledge literals, with a possibility-level dead-end test.
 
@@ -211,14 +80,16 @@ class RelaxedPlanHeuristic:
         task = space.task
         goal_literal = 2 * len(task.atoms)
         rules: list[Rule] = []
+        actions: list[int | None] = []  # the action each rule relaxes; None: a oneof's
 
         def add_rules(cost: int, condition: Condition, extra: tuple[int, ...],
-                      effects: tuple[int, ...]) -> None:
+                      effects: tuple[int, ...], index: int) -> None:
             terms = _dnf(condition)
             if terms is None:
                 terms = [()]  # too large to relax exactly: optimistic
             for term in terms:
                 rules.append((cost, tuple(dict.fromkeys(term + extra)), effects))
+                actions.append(index)
 
         for index in space.relevance(0)[1]:
             action = task.actions[index]
@@ -227,30 +98,43 @@ class RelaxedPlanHeuristic:
             for pre_term in pre_terms:
                 if action.observe is not None:
                     rules.append((1, pre_term, (2 * action.observe, 2 * action.observe + 1)))
+                    actions.append(index)
                 for effect in action.effects:
                     literals = tuple([2 * a for a in bits(effect.add & space.relevant)]
                                      + [2 * a + 1 for a in bits(effect.delete & space.relevant)])
                     if literals:
-                        add_rules(1, effect.condition, pre_term, literals)
+                        add_rules(1, effect.condition, pre_term, literals, index)
         for kind, parts in task.constraints:
             if kind == "oneof" and len(parts) == 2 and all(p[0] == "atom" for p in parts):
                 p, q = parts[0][1], parts[1][1]
                 rules += [(0, (2 * p + 1,), (2 * q,)), (0, (2 * q + 1,), (2 * p,)),
                           (0, (2 * p,), (2 * q + 1,)), (0, (2 * q,), (2 * p + 1,))]
+                actions += [None] * 4
         goal = _dnf(task.goal)
         terms = goal if goal is not None else [()]
-        self.parts = self._components(rules, terms[0], goal_literal, space.relevant) \
-            if len(terms) == 1 else [_Relaxation(
-                [*rules, *((0, t, (goal_literal,)) for t in terms)], goal_literal,
-                space.relevant)]
+        if len(terms) == 1:
+            self.parts = self._components(rules, actions, terms[0], goal_literal,
+                                          space.relevant)
+        else:
+            self.parts = [Relaxation([*rules, *((0, t, (goal_literal,)) for t in terms)],
+                                      goal_literal, space.relevant,
+                                      [*actions, *(None for _ in terms)])]
         self.changeable = space.changeable
         self.cache: dict[Belief, float] = {}
+        self.first: dict[Belief, int] = {}  # the relaxed plan's first literals
+        #: beliefs whose knowledge relaxation misses the goal (a possibility estimate)
+        self.blind: set[Belief] = set()
+        #: per action index, the literals its relaxed rules give (one bit layout for all)
+        self.gives: dict[int, int] = {}
+        for part in self.parts:
+            for action, own in part.gives.items():
+                self.gives[action] = self.gives.get(action, 0) | own
         self.computed = 0  # beliefs evaluated (not answered from the cache)
         self.seconds = 0.0  # [s] spent evaluating them
 
     @staticmethod
-    def _components(rules: list[Rule], goal: tuple[int, ...], goal_literal: int,
-                    relevant: int) -> list[_Relaxation]:
+    def _components(rules: list[Rule], actions: list[int | None], goal: tuple[int, ...],
+                    goal_literal: int, relevant: int) -> list[Relaxation]:
         """One relaxation per group of linked literals that holds goal literals."""
         linked = Components()
         for _, pre, effects in rules:
@@ -264,9 +148,10 @@ class RelaxedPlanHeuristic:
             atoms = 0
             for literal in {*(x for x in linked.parent if find(x) == root), *goals}:
                 atoms |= 1 << (literal // 2)
-            own = [r for r in rules if find((*r[1], *r[2])[0]) == root]
-            parts.append(_Relaxation([*own, (0, tuple(goals), (goal_literal,))],
-                                     goal_literal, atoms & relevant))
+            own = [n for n, r in enumerate(rules) if find((*r[1], *r[2])[0]) == root]
+            parts.append(Relaxation([*(rules[n] for n in own), (0, tuple(goals), (goal_literal,))],
+                                     goal_literal, atoms & relevant,
+                                     [*(actions[n] for n in own), None]))
         return parts
 
     def lower_bound(self, belief: Belief) -> float:
@@ -279,28 +164,82 @@ class RelaxedPlanHeuristic:
         at least that world's classical distance.  ``inf`` only for a proven dead end.
         """
         every, some = self.space.masks(belief)
+        if self.goal_lost(every, some):
+            return INFINITY
         keep = self.space.keep(belief)
         return max((part.value(every, some, keep, False, self.changeable, additive=False)
                     for part in self.parts), default=0.0)
 
     def __call__(self, belief: Belief) -> float:
-        """An estimate of the actions still needed; ``inf`` only for a proven dead end."""
+        """An estimate of the actions still needed; ``inf`` only for a proven dead end.
+
+        ``h_add`` over knowledge literals, summed over components (with the relaxed
+        plan's first literals kept for :meth:`helpful`); where the knowledge relaxation
+        cannot reach the goal, ``h_add`` over possibility literals, which decides dead
+        ends.
+        """
         cached = self.cache.get(belief)
         if cached is not None:
             return cached
         started = time.perf_counter()
         every, some = self.space.masks(belief)
         keep = self.space.keep(belief)
-        value = 0.0
-        for knowledge in (True, False):  # knowledge first; possibility decides dead ends
-            value = 0.0
-            for part in self.parts:
-                value += part.value(every, some, keep, knowledge, self.changeable)
-                if value == INFINITY:
-                    break
-            if value < INFINITY:
-                break
+        value, first = self._estimate(every, some, keep)
         self.cache[belief] = value
+        self.first[belief] = first
+        if first < 0:  # the knowledge relaxation missed: the value is possibility's
+            self.first[belief] = 0
+            self.blind.add(belief)
         self.computed += 1  # per-call figures for `carebook bench planner`
         self.seconds += time.perf_counter() - started
         return value
+
+    def _estimate(self, every: int, some: int, keep: int) -> tuple[float, int]:
+        """``(value, first literals)`` of a belief's masks (see :meth:`__call__`).
+
+        First literals ``-1``: the knowledge relaxation missed the goal, the value is
+        possibility's ``h_add``.
+        """
+        if self.goal_lost(every, some):
+            return INFINITY, 0
+        value = 0.0
+        first = 0
+        for part in self.parts:
+            size, part_first = part.relaxed_plan(every, some, keep, self.changeable)
+            value += size
+            if value == INFINITY:
+                break
+            first |= part_first
+        if value < INFINITY:
+            return value, first
+        value = 0.0  # possibility decides dead ends
+        for part in self.parts:
+            value += part.value(every, some, keep, False, self.changeable)
+            if value == INFINITY:
+                return value, 0
+        return value, -1  # finite, but only possibility's estimate
+
+    def goal_lost(self, every: int, some: int) -> bool:
+        """Is a goal literal false in some world for good (a proven dead end)?
+
+        A goal fluent false in some world that no action adds, or true in some world
+        that no action deletes: that world never reaches the goal, and a plan must reach
+        it in every world.  Neither relaxation sees it -- each literal is judged over all
+        worlds at once -- so medicating blindly in medpks looked one step from the goal.
+        """
+        literals = self.space.goal_literals
+        if literals is None:
+            return False
+        positive, negative = literals
+        deleted, added = self.changeable
+        return bool(positive & ~every & ~added or negative & some & ~deleted)
+
+    def helpful(self, belief: Belief, action: int) -> bool:
+        """Is ``action`` (an index) one of FF's helpful actions in ``belief``?
+
+        True if a relaxed rule of it gives a literal the relaxed plan reaches first
+        (Hoffmann & Nebel 2001, section 5.1; :meth:`Relaxation.relaxed_plan`).
+        """
+        if belief not in self.first:
+            self(belief)
+        return bool(self.gives.get(action, 0) & self.first[belief])

@@ -21,7 +21,8 @@ McIlraith & Belle 2014).  This search follows that route inside the AO* family (
 2. An *open* belief -- the root, or an outcome of a sensing step not handled yet -- is
    expanded by a *weak plan*: A* over beliefs on the all-outcomes determinisation (the
    search picks each sensing outcome), guided by ``h_add`` on knowledge literals
-   (:mod:`~carebook.planner.heuristic`), ending at the goal or at any belief already
+   (:mod:`~carebook.planner.heuristic`) and trying the relaxed plan's helpful actions
+   first, ending at the goal or at any belief already
    **solved** (AO*'s SOLVED label: a node all of whose plan leads to the goal).  Reusing
    solved beliefs is what merges branches into a DAG.
 3. The weak plan's steps become the marked connectors of the partial solution graph; the
@@ -45,13 +46,11 @@ from __future__ import annotations
 import heapq
 import itertools
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TypeVar
 
 from carebook.pddl import Domain, Problem
 from carebook.planner.belief import Belief, BeliefSpace, BeliefSpaceTimeoutError
-from carebook.planner.graph import GOAL, PlanGraph, PlanNode
+from carebook.planner.graph import PlanGraph, PlanNode, number_plan
 from carebook.planner.grounding import GroundingTimeoutError, GroundTask, ground
 from carebook.planner.heuristic import INFINITY, RelaxedPlanHeuristic
 
@@ -59,8 +58,6 @@ from carebook.planner.heuristic import INFINITY, RelaxedPlanHeuristic
 Connector = tuple[int, tuple[Belief, ...]]
 #: one step of a weak plan: belief, action, children, the child the plan follows
 Step = tuple[Belief, int, tuple[Belief, ...], Belief]
-#: a belief of either planner (factored here, explicit in the reference planner)
-B = TypeVar("B")
 #: weight of the heuristic in the weak-plan search (``g + WEIGHT * h``)
 WEIGHT = 3.0
 #: weight of a split's estimated extra work in a weak plan's cost (see weak_plan)
@@ -124,6 +121,22 @@ class _AndOrSearch:
 
     # -- weak plans --------------------------------------------------------------------
     def weak_plan(self, start: Belief) -> list[Step] | None:
+        """A weak plan from ``start``: through FF's helpful actions first, else any.
+
+        The first search follows only actions that give a literal the relaxed plan
+        reaches in one step (Hoffmann & Nebel 2001, section 5.1:
+        :meth:`~carebook.planner.heuristic.RelaxedPlanHeuristic.helpful`); FF prunes the
+        same way and falls back to a complete search when that fails, as here -- so
+        pruning never turns a solvable belief into a dead one.  On grid 5 it cuts the
+        beliefs expanded from 5,615 to 154 (the plateau of walking back for a key is
+        crossed along the relaxed plan's moves, not in every direction).
+        """
+        steps = self._weak_plan(start, helpful_only=True)
+        if steps is None and start not in self.dead:
+            steps = self._weak_plan(start, helpful_only=False)
+        return steps
+
+    def _weak_plan(self, start: Belief, helpful_only: bool) -> list[Step] | None:
         """A* from ``start`` to the goal or a solved belief, choosing sensing outcomes.
 
         The cost ``g`` of a path counts one per action plus, for every outcome it does
@@ -152,26 +165,50 @@ class _AndOrSearch:
         order = itertools.count()
         queue = [(WEIGHT * h0, h0, 0, next(order), start)]
         closed: set[Belief] = set()
+        pending: set[Belief] = set()  # pushed with their parent's value, not evaluated
         while queue:
-            belief = heapq.heappop(queue)[-1]
+            _, guess, _, _, belief = heapq.heappop(queue)
             if belief in closed:
                 continue
             if belief is not start and self.terminal(belief):
                 return self._path(start, belief, came)
+            if belief in pending:  # lazy evaluation: now it is taken, evaluate it
+                pending.discard(belief)
+                value = self.h(belief)
+                if value == INFINITY:
+                    self.dead.add(belief)
+                    continue
+                if value > guess:  # back in the queue at its own value
+                    heapq.heappush(queue, (cost[belief] + WEIGHT * value, value,
+                                           sensed[belief], next(order), belief))
+                    continue
             closed.add(belief)
             self.tick()
             below = depth[belief] + 1
             if self.options.max_height is not None and below > self.options.max_height:
                 self.height_cut = True
                 continue
+            # no relaxed plan to follow (only possibility's estimate): children wait with
+            # this belief's value and are evaluated when taken
+            lazy = not helpful_only and belief in self.h.blind
+            guess = self.h(belief)
             for index, children in self.successors(belief):
+                if helpful_only and not self.h.helpful(belief, index):
+                    continue
                 splits = sensed[belief] + (children[0] is not children[-1])
                 values = []
                 for child in children:
                     if time.perf_counter() > self.deadline:  # one belief may have
                         raise _LimitReachedError(f"{_time_limit(self.options)} reached")
-                    value = 0 if self.terminal(child) else (  # thousands of children
-                        INFINITY if child in self.dead else self.h(child))
+                    if self.terminal(child):
+                        value = 0.0
+                    elif child in self.dead:  # thousands of children
+                        value = INFINITY
+                    elif lazy and child not in self.h.cache:
+                        value = guess
+                        pending.add(child)
+                    else:
+                        value = self.h(child)
                     if value == INFINITY:
                         self.dead.add(child)
                         break
@@ -277,40 +314,6 @@ class _AndOrSearch:
                 return False
             tips = self.open_tips(root)
         return True
-
-
-def number_plan(task: GroundTask, root: B, is_goal: Callable[[B], bool],
-                chosen: Callable[[B], tuple[int, tuple[B, ...]]]
-                ) -> tuple[str, dict[str, PlanNode]]:
-    """Number the beliefs of a plan breadth-first from ``root`` into plan nodes.
-
-    ``chosen(belief)`` is the plan's step there: an action index of ``task`` and its
-    children (two for sensing, true first); a goal belief becomes ``"goal"``.
-    """
-    ids: dict[B, str] = {}
-    order: list[B] = []
-
-    def ident(belief: B) -> str:
-        if is_goal(belief):
-            return GOAL
-        if belief not in ids:
-            ids[belief] = f"n{len(ids)}"
-            order.append(belief)
-        return ids[belief]
-
-    root_id = ident(root)
-    nodes: dict[str, PlanNode] = {}
-    for belief in order:  # grows while it is read
-        index, children = chosen(belief)
-        action = task.actions[index]
-        node_id = ids[belief]
-        if action.observe is not None:
-            yes, no = (ident(c) for c in children)
-            nodes[node_id] = PlanNode(node_id, action.name, task.atom_name(action.observe),
-                                      yes, no)
-        else:
-            nodes[node_id] = PlanNode(node_id, action.name, next=ident(children[0]))
-    return root_id, nodes
 
 
 def plan_task(task: GroundTask, options: PlannerOptions | None = None,
