@@ -18,6 +18,7 @@ def test_bench_manipulation_reports_every_figure(capsys: pytest.CaptureFixture,
         trials.append((seed, n))
         return {s: {"trials": n, "success": 1.0, "reached": dict.fromkeys(
             ("IGS", "PGS", "FGS", "held"), n), "failures": {}, "succeeded_by": {s: n},
+            "by_own_strategy": 1.0, "own_strategy_retried": int(s == "shelf"),
             "peak_landing_force_n": 4.0, "sim_seconds": 9.0} for s in ("table", "shelf")}
 
     monkeypatch.setattr(bench, "_grasps", fake_grasps)  # the trials are tested on their own
@@ -35,6 +36,23 @@ def test_bench_manipulation_reports_every_figure(capsys: pytest.CaptureFixture,
     text = capsys.readouterr().out
     assert "IK step" in text and "grasp from the table" in text and "weighted" in text
     assert "slip detection" in text
+    assert "by the seed's own shelf strategy 100.0%" in text and "from a second IGS" in text
+
+
+def test_only_the_shelf_strategy_counts_as_the_seeds_own_from_the_shelf() -> None:
+    from carebook.skills.manipulation.grasping import GraspResult
+
+    results = [GraspResult(True, "shelf", "held", attempts=1),
+               GraspResult(True, "shelf", "held", attempts=2),  # a second IGS: still its own
+               GraspResult(True, "shelf, then from above", "held", attempts=2),
+               GraspResult(True, "from above", "held"),
+               GraspResult(False, "shelf", "the box fell", attempts=2)]
+    figures = bench.summarise("shelf", results)
+    assert figures["success"] == pytest.approx(0.8)
+    assert figures["by_own_strategy"] == pytest.approx(0.4)
+    assert figures["own_strategy_retried"] == 1
+    assert figures["succeeded_by"] == {"shelf": 2, "shelf, then from above": 1, "from above": 1}
+    assert figures["failures"] == {"the box fell": 1}
 
 
 def test_grasp_stages_count_how_far_a_trial_got() -> None:

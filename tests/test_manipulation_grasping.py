@@ -57,20 +57,24 @@ def test_shelf_grasp_states_follow_eqs_9_and_10() -> None:
     s_l, d = shelf.nearest_edge(np.array([6.74, 2.6]), robot_xy)
     assert s_l == pytest.approx([-1, 0, 0]) and d == pytest.approx(0.09)
     assert far == []  # Eq. 9: its near end (9 cm in) is beyond the finger's reach
-    assert len(near) == 2 * 3 * 5  # insets x tilts x thetas
+    assert len(near) == 2 * 3 * 3 * 5  # insets x squares x tilts x thetas
     u = box.rotation[:, 0] * np.sign(box.rotation[:, 0] @ s_l)  # the end face's normal
     top = box.center[2] + 0.025
     for gs in near:
         z, x = gs.palm.rotation[:, 2], gs.palm.rotation[:, 0]
-        assert z @ -u > 0.95  # fingers point back over the shelf, square to the box's end
+        if "square=1.0" in gs.label:
+            assert z @ -u > 0.95  # fingers point back over the shelf, square to the box's end
+        if "square=0.0" in gs.label:  # Eq. 10: square to the edge (ŝ_l), not to the box
+            assert z @ -s_l > 0.95
         assert x[2] < -0.9  # the closing axis points down: c on top, a and b below
         # forward kinematics of SHELF_OPEN: the dominant fingertip on the box's top...
         tip_c = gs.palm.position + gs.palm.rotation @ fingertip_offset("c", gs.fingers)
         assert tip_c[2] == pytest.approx(top + 0.011, abs=1e-6)
         assert (box.center - tip_c)[:2] @ -u[:2] == pytest.approx(0.06 - gs.inset, abs=1e-6)
-        # ...the residual fingers' roots below the shelf top (a finger's radius below
-        # when the hand is not turned about its axis), beyond its edge
-        low = 1.75 - (0.01 if "theta=+0.00" in gs.label else 0.0)
+        # ...the residual fingers' roots below the shelf top (5 mm below it when the hand
+        # is not turned about its axis; a turned hand lifts one root by up to 1 cm),
+        # beyond its edge
+        low = 1.75 + (-0.005 if "theta=+0.00" in gs.label else 0.01)
         for f in ("a", "b"):
             root = gs.palm.position + gs.palm.rotation @ ROOTS[f]
             assert root[2] < low and root[0] < 6.65 - 0.01
@@ -129,14 +133,17 @@ def test_grasp_from_the_table_lifts_the_pill_box(at: tuple[float, float], yaw_ba
     assert result.chosen is result.candidates[0] and result.chosen.feasible
 
 
-@pytest.mark.parametrize(("seed", "strategy"), [(0, "shelf"), (2, "shelf, then from above")])
-def test_grasp_from_the_high_shelf_on_fixed_seeds(seed: int, strategy: str) -> None:
+@pytest.mark.parametrize(("seed", "attempts"), [(0, 1), (2, 1), (3, 2)])
+def test_grasp_from_the_high_shelf_on_fixed_seeds(seed: int, attempts: int) -> None:
     from carebook.skills.manipulation.trials import shelf_trial
 
     trial = shelf_trial(seed)
     result = trial.result
     assert result.success, result.reason
-    assert result.strategy == strategy  # seed 0: the seed's own grasp; seed 2: the fallback
+    # the seed's own strategy: seed 2's box is turned -0.14 rad (it tipped under the
+    # dominant finger and went to the fallback before the fingertip alone pressed on it);
+    # seed 3's first snap fails, and a second IGS planned on a new look at the box holds
+    assert result.strategy == "shelf" and result.attempts == attempts
     assert result.closure is not None and result.closure.closed
     assert result.landing is not None and result.landing.peak_force <= result.landing.force_bound
     assert result.lifted > 0.01

@@ -89,3 +89,33 @@ def test_fetch_from_the_shelf_and_carry_it_to_the_table_held_all_the_way() -> No
     # the whole drive ran at the coarse step
     assert seen["steps"] * DRIVING_DT == pytest.approx(carried.detail["drive_s"], abs=0.11)
     assert gap_to_table < 1.5  # parked at the table
+
+
+def test_bring_the_pill_box_from_the_shelf_sets_it_down_upright_at_the_clear_spot() -> None:
+    from carebook.home.bullet import pb
+
+    with Home("default", seed=0, script="quiet_evening", options=manipulation_options()) as home:
+        home.place_object("pill_box", at=(6.74, 2.6), on="high_shelf")
+        navigator = Navigator(home)
+        fetched = fetch_pill_box(home, navigator)
+        assert fetched.symbol == "pill_box_fetched", fetched.reason
+        assert fetched.detail["strategy"] == "shelf"  # the residual fingers under the box
+        brought = bring_pill_box_to_table(home, navigator)
+        rest, quat = home.object_pose("pill_box")
+        up = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)[:, 2]
+        hand = home.robot.link_pose("grasp_frame")[0]
+        touching = home.robot.contacts(home.bodies["pill_box"])
+        where = home.semantic_map.where_is("pill_box")
+    assert brought.symbol == "pill_box_on_table", brought.reason
+    spot = np.array(brought.detail["spot"])
+    # set down on the table's edge first (the shelf strategy backwards), pushed clear of it
+    edge_rest = np.array(brought.detail["edge_rest"])
+    inside = min(0.6 - abs(edge_rest[0] - 5.0), 0.4 - abs(edge_rest[1] - 1.6))  # the table
+    assert 0.06 < inside < 0.2 and edge_rest[2] == pytest.approx(0.775, abs=0.005)
+    # then taken again from above and put down at the clear spot: upright, let go
+    assert np.linalg.norm(rest[:2] - spot) < 0.05
+    assert rest[2] == pytest.approx(0.75 + 0.025, abs=0.005)
+    assert up[2] > 0.99
+    assert home.robot.held is None and touching == []
+    assert np.linalg.norm(hand - rest) > 0.1  # the hand away
+    assert where.parent == "kitchen_table"

@@ -7,7 +7,9 @@ shelf height, across the turntable) with the plain pseudo-inverse, the velocity 
 and the online joint-limit weighting; one compliant landing's peak and settled force
 against its bound; slip detection, false-alarm rate and delay on held-out recordings;
 grasp success over seeded trials from the table and from the shelf
-(target ≥ 90 % each), with how many trials reached each of the seed's grasp states
+(target ≥ 90 % each, and ≥ 90 % by the seed's own strategy for that surface: from the
+shelf the drag and snap, a second run from a new IGS included, not the from-above
+fallback), with how many trials reached each of the seed's grasp states
 (IGS → PGS → FGS → held).  Wall-clock time is read with ``perf_counter`` here only.
 """
 
@@ -78,26 +80,32 @@ def _ik_timing(repeats: int) -> dict:
 
 
 def _grasps(seed: int, trials: int) -> dict:
-    import numpy as np
-
     from carebook.skills.manipulation.trials import shelf_trial, table_trial
 
-    out = {}
-    for surface, trial in (("table", table_trial), ("shelf", shelf_trial)):
-        results = [trial(seed + i).result for i in range(trials)]
-        stages = [_stages(r) for r in results]
-        out[surface] = {
-            "trials": trials,
-            "success": float(np.mean([r.success for r in results])) if results else 0.0,
-            "reached": {name: int(sum(s > k for s in stages))
-                        for k, (name, _) in enumerate(GRASP_STATES)},
-            "failures": dict(Counter(r.reason for r in results if not r.success)),
-            "succeeded_by": dict(Counter(r.strategy for r in results if r.success)),
-            "peak_landing_force_n": max((r.landing.peak_force for r in results
-                                         if r.landing is not None), default=0.0),
-            "sim_seconds": float(np.mean([r.duration for r in results])) if results else 0.0,
-        }
-    return out
+    return {surface: summarise(surface, [trial(seed + i).result for i in range(trials)])
+            for surface, trial in (("table", table_trial), ("shelf", shelf_trial))}
+
+
+def summarise(surface: str, results: list) -> dict:
+    """The figures of grasp ``results`` from ``surface`` (``table`` or ``shelf``)."""
+    n = len(results)
+    stages = [_stages(r) for r in results]
+    # the seed's own strategy: the table's on the table, the shelf's (any run of it) on
+    # the shelf; the from-above fallback does not count there
+    own = [r for r in results if r.success and r.strategy == surface]
+    return {
+        "trials": n,
+        "success": sum(r.success for r in results) / n if n else 0.0,
+        "reached": {name: int(sum(s > k for s in stages))
+                    for k, (name, _) in enumerate(GRASP_STATES)},
+        "failures": dict(Counter(r.reason for r in results if not r.success)),
+        "succeeded_by": dict(Counter(r.strategy for r in results if r.success)),
+        "by_own_strategy": len(own) / n if n else 0.0,
+        "own_strategy_retried": sum(r.attempts > 1 for r in own),
+        "peak_landing_force_n": max((r.landing.peak_force for r in results
+                                     if r.landing is not None), default=0.0),
+        "sim_seconds": sum(r.duration for r in results) / n if n else 0.0,
+    }
 
 
 def _landing() -> dict:
@@ -150,7 +158,8 @@ def measure(seed: int = 0, trials: int | None = None) -> dict:
     figures["grasp_states"] = dict(GRASP_STATES)
     figures["meets_targets"] = bool(
         figures["ik_step_ms"] <= TARGET_IK_MS
-        and all(g["success"] >= TARGET_SUCCESS for g in figures["grasp"].values()))
+        and all(g["success"] >= TARGET_SUCCESS and g["by_own_strategy"] >= TARGET_SUCCESS
+                for g in figures["grasp"].values()))
     return figures
 
 
@@ -183,6 +192,10 @@ def run(args: argparse.Namespace) -> int:
         reached = "  ".join(f"{k} {v}/{g['trials']}" for k, v in g["reached"].items())
         print(f"grasp from the {surface:<5} success {g['success']:6.1%}"
               f" (target >= {TARGET_SUCCESS:.0%})   {reached}")
+        print(f"    by the seed's own {surface} strategy {g['by_own_strategy']:6.1%}"
+              f" (target >= {TARGET_SUCCESS:.0%})" + (f", {g['own_strategy_retried']} of them"
+                                                      " from a second IGS"
+                                                      if g["own_strategy_retried"] else ""))
         for strategy, n in g["succeeded_by"].items():
             print(f"    {n:3d} x held by: {strategy}")
         for reason, n in g["failures"].items():

@@ -22,6 +22,7 @@ from carebook.skills.manipulation.kinematics import HandPose
 from carebook.skills.manipulation.reaches import READY
 from carebook.skills.manipulation.redundancy import reach
 from carebook.skills.manipulation.shelf_grasp import grasp_from_shelf, tuck_for_shelf
+from carebook.skills.manipulation.shelf_release import holds_by_shelf_grip, release_shelf_grip
 from carebook.skills.navigation.navigate import Navigator
 from carebook.skills.navigation.parking import largest_clear_spot
 from carebook.tasks.contract import Outcome
@@ -31,6 +32,9 @@ REACH = 0.68  # [m] base to object the arm works best at (the grasp trials' 0.62
 DOCK_SPEED = 0.15  # [m/s]
 NEAR = 1.0  # [m] a release spot this close needs no navigation, only docking
 SHELF_STANDOFF = 0.55  # [m] base to the shelf's edge for the high-shelf grasp
+#: [m] base to the edge where a box held by the shelf grasp is set down (the hand's grasp
+#: frame then ~0.58 m ahead, the pushed box ~0.75 m: within the arm's reach)
+SHELF_RELEASE_STANDOFF = 0.64
 #: [m] base frame: where the hand carries an object while driving, first reachable
 #: one (above the 0.27 m base disc, so the arm adds nothing to the footprint navigation
 #: keeps clear), the hand keeping the grasp's orientation
@@ -63,19 +67,21 @@ def close_in(home: Home, target: np.ndarray, reach: float = REACH) -> float:
         home.step()
 
 
-def _square_up(home: Home, navigator: Navigator, surface: Surface) -> Outcome | None:
-    """Park :data:`SHELF_STANDOFF` in front of the shelf edge nearest the pill box,
-    facing it (as the shelf grasp trials do): the two-step parking leaves the robot
-    wherever the map had room, often at a slant, where the hand cannot face the box's
-    end square on."""
-    xy = home.object_position(PILL_BOX)[:2]
+def _square_up(home: Home, navigator: Navigator, surface: Surface,
+               xy: np.ndarray | None = None, standoff: float = SHELF_STANDOFF,
+               symbol: str = "pill_box_not_fetched") -> Outcome | None:
+    """Park ``standoff`` in front of the edge of ``surface`` nearest ``xy`` (default the
+    pill box), facing it (as the shelf grasp trials do): the two-step parking leaves the
+    robot wherever the map had room, often at a slant, where the hand cannot face the
+    box's end square on."""
+    xy = home.object_position(PILL_BOX)[:2] if xy is None else np.asarray(xy, float)
     s_l, d = surface.nearest_edge(xy, np.array(home.robot.base_pose()[:2]))
-    goal = xy + (d + SHELF_STANDOFF) * s_l[:2]
+    goal = xy + (d + standoff) * s_l[:2]
     with driving_step(home):
         parked = navigator.navigate_to((*goal, float(np.arctan2(-s_l[1], -s_l[0]))))
     if parked.succeeded:
         return None
-    return Outcome("pill_box_not_fetched", "the robot could not park square in front of "
+    return Outcome(symbol, "the robot could not park square in front of "
                    f"the {surface.name}: {parked.reason}", {"navigation": parked.reason})
 
 
@@ -180,14 +186,48 @@ def _release(home: Home, navigator: Navigator, surface: str, symbol: str) -> Out
     if carried.symbol != "pill_box_carried":
         return Outcome(f"{symbol}_not", carried.reason, carried.detail)
     spot = release_spot(home, surface)
+    s = surface_of(home, surface)
+    detail: dict = {"surface": surface, "spot": [float(v) for v in spot]}
+    if holds_by_shelf_grip(home):  # the residual fingers are under the box
+        failed = _put_down_shelf_grip(home, navigator, s, spot, symbol, detail)
+        if failed is not None or home.semantic_map.large_objects[surface].label == "shelf":
+            return failed or Outcome(symbol, f"the pill box is on the {surface}", detail)
     close_in(home, spot)
-    result = release_on_surface(ArmController(home), PILL_BOX, surface_of(home, surface), spot)
-    detail = {"surface": surface, "spot": [float(v) for v in spot],
-              "rest": [float(v) for v in result.rest]}
+    result = release_on_surface(ArmController(home), PILL_BOX, s, spot)
+    detail["rest"] = [float(v) for v in result.rest]
     if result.success:
         return Outcome(symbol, f"the pill box is on the {surface}", detail)
     return Outcome(f"{symbol}_not", f"the release on the {surface} failed: {result.reason}",
                    detail)
+
+
+def _put_down_shelf_grip(home: Home, navigator: Navigator, surface: Surface,
+                         spot: np.ndarray, symbol: str, detail: dict) -> Outcome | None:
+    """Set a box held by the shelf grasp down at the edge of ``surface`` in front of
+    ``spot`` (the shelf strategy backwards, then a push clear of the edge) and, on a
+    table, take it again from above (§4.3.1) so the table release can carry it to
+    ``spot``; None when that went well (the box in the hand by the table grip, or on a
+    shelf at rest), else the failure's outcome."""
+    failed = _square_up(home, navigator, surface, spot, SHELF_RELEASE_STANDOFF,
+                        f"{symbol}_not")
+    if failed is not None:
+        return failed
+    put = release_shelf_grip(ArmController(home), PILL_BOX, surface)
+    detail["edge_rest"] = [float(v) for v in put.rest]
+    detail["rest"] = detail["edge_rest"]
+    if not put.success:
+        return Outcome(f"{symbol}_not", f"setting the pill box down on the {surface.name}'s "
+                       f"edge failed: {put.reason}", detail)
+    if home.semantic_map.large_objects[surface.name].label == "shelf":
+        return None
+    close_in(home, home.object_position(PILL_BOX)[:2])
+    ctl = _ready(home)
+    again = grasp_from_table(ctl, PILL_BOX, observed_box(home, PILL_BOX), surface)
+    detail["regrasp"] = again.reason
+    if not again.success:
+        return Outcome(f"{symbol}_not", f"the pill box is on the {surface.name}'s edge; "
+                       f"taking it again from above failed: {again.reason}", detail)
+    return None
 
 
 def bring_pill_box_to_table(home: Home, navigator: Navigator,

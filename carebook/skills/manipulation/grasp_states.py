@@ -163,15 +163,21 @@ def shelf_grasp_states(box: ObjectBox, surface: Surface, toward: np.ndarray,
                        epsilon: float = 0.0,
                        thetas: tuple[float, ...] = (-0.3, -0.15, 0.0, 0.15, 0.3),
                        tilts: tuple[float, ...] = (0.1, 0.15, 0.2),
-                       insets: tuple[float, ...] = (0.04, 0.025)) -> list[GraspState]:
-    """IGSs of the high-shelf strategy (§4.3.2, Eqs. 9–10), one per tilt and ``θ``.
+                       insets: tuple[float, ...] = (0.04, 0.025),
+                       squares: tuple[float, ...] = (1.0, 0.5, 0.0)) -> list[GraspState]:
+    """IGSs of the high-shelf strategy (§4.3.2, Eqs. 9–10), one per inset, tilt, square
+    and ``θ``.
 
     The dominant fingertip (finger c) targets the box's top ``ε`` above it (Eq. 9), each
     of ``insets`` [m] in from the box's end nearest the edge facing ``toward`` (the
     robot; a smaller inset keeps the hand further out, for a box further in);
     the palm's axis ``z_G`` points back over the shelf along ``−ŝ_l``, tilted down by
-    ``tilt`` [rad] (squared up to the box's end face when the box is turned), and ``θ``
-    turns the hand about its palm axis (Eq. 10's set of angles).  The
+    ``tilt`` [rad] and turned, when the box is turned on the shelf, by each of
+    ``squares`` of the box's turn (1: square to the box's end face; 0: square to the
+    edge, Eq. 10's ``R_N`` from ``ŝ_l``; a hand square to a turned box pokes a residual
+    finger into the shelf's face, one square to the edge lands beside the box's
+    centre line less squarely), and ``θ`` turns the hand about its palm axis (Eq. 10's
+    set of angles).  The
     palm is placed by the fingers' forward kinematics in :data:`~.hand.SHELF_OPEN`
     (:func:`~.hand.fingertip_offset`), so the residual fingers' roots end up below the
     shelf top, beyond its edge.  None when the box's near end is further from the edge
@@ -198,8 +204,10 @@ def shelf_grasp_states(box: ObjectBox, surface: Surface, toward: np.ndarray,
         if near + inset > FINGER_LENGTH:
             continue
         tip_c = top + (half_u - inset) * u + (epsilon + TIP_RADIUS) * n
-        for tilt in tilts:
-            z0 = -np.cos(tilt) * u - np.sin(tilt) * n
+        for square, tilt in ((sq, t) for sq in _distinct(squares, u, s_l) for t in tilts):
+            facing = square * u + (1.0 - square) * (s_l - (s_l @ n) * n)
+            facing /= np.linalg.norm(facing)
+            z0 = -np.cos(tilt) * facing - np.sin(tilt) * n
             x0 = -n - (-n @ z0) * z0  # down, perpendicular to the palm axis: c to a and b
             x0 /= np.linalg.norm(x0)
             y0 = np.cross(z0, x0)
@@ -207,11 +215,19 @@ def shelf_grasp_states(box: ObjectBox, surface: Surface, toward: np.ndarray,
                 c, s = np.cos(theta), np.sin(theta)
                 x = c * x0 + s * y0
                 rotation = _frame(x, np.cross(z0, x), z0)
-                cost = (abs(theta) + abs(tilt - tilts[0]) + 2 * abs(inset - insets[0])) / 10
+                cost = (abs(theta) + abs(tilt - tilts[0]) + 2 * abs(inset - insets[0])
+                        + (1.0 - square)) / 10
                 out.append(GraspState("shelf", HandPose(tip_c - rotation @ offset, rotation),
                                       dict(SHELF_OPEN), f"inset={inset:.3f} tilt={tilt:.2f} "
-                                      f"theta={theta:+.2f}", float(box.size[2]), cost, inset))
+                                      f"square={square:.1f} theta={theta:+.2f}",
+                                      float(box.size[2]), cost, inset))
     return out
+
+
+def _distinct(squares: tuple[float, ...], u: np.ndarray, s_l: np.ndarray) -> list[float]:
+    """``squares`` that turn the hand differently: one only when the box is square to the
+    edge (every fraction of no turn is the same hand)."""
+    return list(squares) if float(u @ s_l) < 1.0 - 1e-9 else list(squares[:1])
 
 
 @dataclass(frozen=True)

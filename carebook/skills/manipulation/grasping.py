@@ -78,6 +78,7 @@ class GraspResult:
     closure: ClosureResult | None = None
     lifted: float = 0.0  # [m] how far the box rose above its start
     duration: float = 0.0  # [s] simulated
+    attempts: int = 0  # runs of the shelf strategy (§4.3.2) it took (0: none)
 
 
 def hand_contacts(home: Home, body: int) -> tuple[np.ndarray, np.ndarray, float]:

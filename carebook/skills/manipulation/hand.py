@@ -9,7 +9,9 @@ physical guidance on RAMCIP) are here fixed postures: :data:`TABLE_OPEN` — all
 fingers open, the distal joints curled in so the fingertips, not the links, meet a flat
 box near its base — and :data:`SHELF_OPEN` — the residual fingers a and b open wide,
 the dominant finger c bent back, away from them (0.8 rad), its distal joints curled
-(0.4 rad each) so its tip comes down onto the box: the hand sits low, beside the
+(0.6 rad each) so its tip, and only its tip, comes down onto the box (with 0.4 rad the
+middle link hung as low as the tip, landed on the box's near top edge and, dragging
+there, tipped the box over that edge instead of sliding it): the hand sits low, beside the
 shelf's front face, with the residual fingers' roots below the shelf top, where they can
 swing under the box once it overhangs (this hand's residual roots sit 6 cm below the
 dominant finger's; with c straight they would be at a 5 cm box's own height).
@@ -48,9 +50,11 @@ def posture(proximal: dict[str, float], curl: float = 0.2) -> dict[str, float]:
     return out
 
 
+#: [rad] each distal joint of the dominant finger in :data:`SHELF_OPEN`
+SHELF_TIP_CURL = 0.6
 TABLE_OPEN = posture({"a": 0.55, "b": 0.55, "c": 0.55})
 SHELF_OPEN = {**posture({"a": 1.5, "b": 1.5}, curl=0.0),
-              **{j: v for j, v in posture({"c": 0.8}, curl=0.4).items() if "_c_" in j}}
+              **{j: v for j, v in posture({"c": 0.8}, curl=SHELF_TIP_CURL).items() if "_c_" in j}}
 #: finger roots in the grasp frame [m] (URDF: hand x ±0.03, y ±0.035, z 0.04; grasp
 #: frame at hand z 0.1) and the link lengths from the proximal joint to the tip centre
 ROOTS = {"a": np.array([0.03, 0.035, -0.06]), "b": np.array([0.03, -0.035, -0.06]),

@@ -17,7 +17,7 @@ import numpy as np
 
 from carebook.home import Home
 from carebook.skills.manipulation.arm_control import ArmController, manipulation_options
-from carebook.skills.manipulation.grasp_states import observed_box, surface_of
+from carebook.skills.manipulation.grasp_states import ObjectBox, observed_box, surface_of
 from carebook.skills.manipulation.grasping import GraspOptions, GraspResult, grasp_from_table
 from carebook.skills.manipulation.hand import SHELF_OPEN, TABLE_OPEN
 from carebook.skills.manipulation.kinematics import arm_kinematics
@@ -106,8 +106,11 @@ def shelf_trial(seed: int, options: GraspOptions | None = None,
         for _ in range(24):
             home.step()
         ctl = ArmController(home)
-        box = observed_box(home, "pill_box", rng, POSITION_NOISE, YAW_NOISE)
-        result = grasp_from_shelf(ctl, "pill_box", box, surface_of(home, SHELF), options)
+        def look() -> ObjectBox:  # every look at the box has the estimate's error
+            return observed_box(home, "pill_box", rng, POSITION_NOISE, YAW_NOISE)
+
+        result = grasp_from_shelf(ctl, "pill_box", look(), surface_of(home, SHELF), options,
+                                  look)
         if after is not None:
             after(home)
     return TrialResult(seed, SHELF, xy, yaw, result)
