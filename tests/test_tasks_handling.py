@@ -7,6 +7,7 @@ import pytest
 
 from carebook.home import Home
 from carebook.skills.manipulation.arm_control import manipulation_options
+from carebook.skills.manipulation.shelf_release import holds_by_shelf_grip
 from carebook.skills.navigation.navigate import Navigator
 from carebook.tasks import Outcome
 from carebook.tasks.handling import bring_pill_box_to_table, carry_pill_box, fetch_pill_box
@@ -21,6 +22,7 @@ def test_fetch_the_pill_box_from_the_table_and_put_it_down_at_the_clear_spot() -
         assert fetched.symbol == "pill_box_fetched", fetched.reason
         assert home.robot.held == home.bodies["pill_box"]
         assert home.object_position("pill_box")[2] > 0.75 + 0.1  # off the table
+        assert not holds_by_shelf_grip(home)  # palm down: the table's release lets it go
         brought = bring_pill_box_to_table(home, navigator)
         assert brought.symbol == "pill_box_on_table", brought.reason
         rest = np.array(brought.detail["rest"])
@@ -99,7 +101,8 @@ def test_bring_the_pill_box_from_the_shelf_sets_it_down_upright_at_the_clear_spo
         navigator = Navigator(home)
         fetched = fetch_pill_box(home, navigator)
         assert fetched.symbol == "pill_box_fetched", fetched.reason
-        assert fetched.detail["strategy"] == "shelf"  # the residual fingers under the box
+        assert fetched.detail["strategy"] == "shelf"
+        assert holds_by_shelf_grip(home)  # the residual fingers under the box
         brought = bring_pill_box_to_table(home, navigator)
         rest, quat = home.object_pose("pill_box")
         up = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)[:, 2]
