@@ -15,8 +15,7 @@ from carebook.skills.manipulation.reaches import READY
 from carebook.skills.navigation.home_geometry import robot_footprint
 from carebook.skills.navigation.navigate import Navigator
 from carebook.tasks import TaskCall
-from carebook.tasks.docking import GRASP_RING_SLACK, PILL_BOX, grasp_parking, stow_arm
-from carebook.tasks.handling import REACH
+from carebook.tasks.docking import GRASP_RING_SLACK, PILL_BOX, REACH, grasp_parking, stow_arm
 from carebook.tasks.monitoring import monitoring_pose, monitoring_poses
 from carebook.tasks.registry import TaskContext, run_task
 

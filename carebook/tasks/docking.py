@@ -13,6 +13,8 @@ from __future__ import annotations
 import numpy as np
 
 PILL_BOX = "pill_box"
+REACH = 0.68  # [m] base to object the arm works best at (the grasp trials' 0.62–0.72 m)
+DOCK_SPEED = 0.15  # [m/s]
 STOWED = 0.05  # [rad] every arm joint this close to zero: the arm is stowed already
 STOW_TIME = 4.0  # [s] simulated time the arm gets to settle in its driving posture
 STOW_RATE = 0.8  # [rad/s] the fastest joint's speed on the way to the driving posture
@@ -20,21 +22,24 @@ GRASP_RING_SLACK = 0.1  # [m] beyond the arm's working reach, for the docking to
 RESTING_HEIGHT = 0.06  # [m] box centre above the surface top at most (it is 5 cm tall)
 
 
-def dock(home, target: np.ndarray) -> float:
-    """Creep straight at ``target`` (x, y) until the arm's working reach, as
-    :func:`carebook.tasks.handling.close_in` does, but give up once a step no longer
-    brings the base closer (something holds it back); returns the distance left [m]."""
-    from carebook.tasks.handling import DOCK_SPEED, REACH
+def dock(home, target: np.ndarray, reach: float = REACH) -> float:
+    """Turn the parked base towards ``target`` (x, y) and creep straight at it until it is
+    ``reach`` away, stopping short of any contact, and giving up once a step no longer
+    brings the base closer (something holds it back) or after 2 m; returns the distance
+    left [m].
 
+    Parking (§4.1.1) leaves the robot within detection range of the object; the arm of
+    carebook's robot works best closer, so the tasks dock in a straight line first.
+    """
     robot, dt = home.robot, home.options.dt
     robot.stop()
     x, y, _ = robot.base_pose()
-    robot.set_base_pose(x, y, float(np.arctan2(target[1] - y, target[0] - x)))
+    robot.set_base_pose(x, y, float(np.arctan2(target[1] - y, target[0] - x)))  # on the spot
     ignore = tuple(b for n, b in home.bodies.items() if n.startswith("floor"))
     left = float("inf")
     for _ in range(int(2.0 / (DOCK_SPEED * dt))):  # 2 m at most
         x, y, yaw = robot.base_pose()
-        now = float(np.hypot(target[0] - x, target[1] - y)) - REACH
+        now = float(np.hypot(target[0] - x, target[1] - y)) - reach
         if now <= 0.0 or now > left - 0.25 * DOCK_SPEED * dt:
             return max(now, 0.0)
         left = now
@@ -93,8 +98,6 @@ def grasp_parking(navigator, surface: str) -> list:
     docking then stops at the edge, too far for the grasp ("no initial grasp state is
     reachable").  On the tighter ring only the sides near the box remain."""
     from dataclasses import replace
-
-    from carebook.tasks.handling import REACH
 
     saved = navigator.options
     navigator.options = replace(saved, parking=replace(saved.parking,

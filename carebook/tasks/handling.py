@@ -26,10 +26,8 @@ from carebook.skills.manipulation.shelf_release import holds_by_shelf_grip, rele
 from carebook.skills.navigation.navigate import Navigator
 from carebook.skills.navigation.parking import largest_clear_spot
 from carebook.tasks.contract import Outcome
+from carebook.tasks.docking import PILL_BOX, dock
 
-PILL_BOX = "pill_box"
-REACH = 0.68  # [m] base to object the arm works best at (the grasp trials' 0.62–0.72 m)
-DOCK_SPEED = 0.15  # [m/s]
 NEAR = 1.0  # [m] a release spot this close needs no navigation, only docking
 SHELF_STANDOFF = 0.55  # [m] base to the shelf's edge for the high-shelf grasp
 #: [m] base to the edge where a box held by the shelf grasp is set down (the hand's grasp
@@ -40,31 +38,6 @@ SHELF_RELEASE_STANDOFF = 0.64
 #: keeps clear), the hand keeping the grasp's orientation
 TUCK = np.array([0.35, 0.0, 1.2])  # [m] the hand close to the chest, base frame
 CARRY = (np.array([0.15, 0.0, 1.4]), np.array([0.2, 0.0, 1.6]), TUCK)
-
-
-def close_in(home: Home, target: np.ndarray, reach: float = REACH) -> float:
-    """Turn the parked base towards ``target`` (x, y) and creep straight at it until it is
-    ``reach`` away, stopping short of any contact; returns the distance left [m].
-
-    Parking (§4.1.1) leaves the robot within detection range of the object; the arm of
-    carebook's robot works best closer, so the task docks in a straight line first.
-    """
-    robot, dt = home.robot, home.options.dt
-    x, y, _ = robot.base_pose()
-    dx, dy = target[0] - x, target[1] - y
-    robot.set_base_pose(x, y, float(np.arctan2(dy, dx)))  # turn on the spot
-    ignore = tuple(b for n, b in home.bodies.items() if n.startswith("floor"))
-    while True:
-        x, y, yaw = robot.base_pose()
-        left = float(np.hypot(target[0] - x, target[1] - y)) - reach
-        if left <= 0.0:
-            return 0.0
-        step = min(DOCK_SPEED * dt, left)
-        robot.set_base_pose(x + step * np.cos(yaw), y + step * np.sin(yaw), yaw)
-        if robot.in_collision(margin=0.02, ignore=(*ignore, home.bodies[PILL_BOX])):
-            robot.set_base_pose(x, y, yaw)
-            return left
-        home.step()
 
 
 def _square_up(home: Home, navigator: Navigator, surface: Surface,
@@ -123,7 +96,7 @@ def fetch_pill_box(home: Home, navigator: Navigator) -> Outcome:
         if failed:
             return failed
     else:
-        close_in(home, home.object_position(PILL_BOX)[:2])
+        dock(home, home.object_position(PILL_BOX)[:2])
     if shelf:  # straight to the tucked hand: the ready posture would sweep the shelf
         ctl = ArmController(home)
         tuck_for_shelf(ctl)
@@ -192,7 +165,7 @@ def _release(home: Home, navigator: Navigator, surface: str, symbol: str) -> Out
         failed = _put_down_shelf_grip(home, navigator, s, spot, symbol, detail)
         if failed is not None or home.semantic_map.large_objects[surface].label == "shelf":
             return failed or Outcome(symbol, f"the pill box is on the {surface}", detail)
-    close_in(home, spot)
+    dock(home, spot)
     result = release_on_surface(ArmController(home), PILL_BOX, s, spot)
     detail["rest"] = [float(v) for v in result.rest]
     if result.success:
@@ -220,7 +193,7 @@ def _put_down_shelf_grip(home: Home, navigator: Navigator, surface: Surface,
                        f"edge failed: {put.reason}", detail)
     if home.semantic_map.large_objects[surface.name].label == "shelf":
         return None
-    close_in(home, home.object_position(PILL_BOX)[:2])
+    dock(home, home.object_position(PILL_BOX)[:2])
     ctl = _ready(home)
     again = grasp_from_table(ctl, PILL_BOX, observed_box(home, PILL_BOX), surface)
     detail["regrasp"] = again.reason
