@@ -10,7 +10,12 @@ from carebook.skills.manipulation.arm_control import manipulation_options
 from carebook.skills.manipulation.shelf_release import holds_by_shelf_grip
 from carebook.skills.navigation.navigate import Navigator
 from carebook.tasks import Outcome
-from carebook.tasks.handling import bring_pill_box_to_table, carry_pill_box, fetch_pill_box
+from carebook.tasks.handling import (
+    bring_pill_box_to_table,
+    carry_pill_box,
+    fetch_pill_box,
+    return_pill_box_to_shelf,
+)
 
 
 def test_fetch_the_pill_box_from_the_table_and_put_it_down_at_the_clear_spot() -> None:
@@ -122,3 +127,20 @@ def test_bring_the_pill_box_from_the_shelf_sets_it_down_upright_at_the_clear_spo
     assert home.robot.held is None and touching == []
     assert np.linalg.norm(hand - rest) > 0.1  # the hand away
     assert where.parent == "kitchen_table"
+
+
+def test_return_the_pill_box_from_the_table_to_the_high_shelf_upright() -> None:
+    from carebook.home.bullet import pb
+
+    with Home("default", seed=0, script="quiet_evening", options=manipulation_options()) as home:
+        home.place_object("pill_box", at=(5.2, 1.8), on="kitchen_table")
+        returned = return_pill_box_to_shelf(home, Navigator(home))
+        rest, quat = home.object_pose("pill_box")
+        up = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)[:, 2]
+        where = home.semantic_map.where_is("pill_box")
+        held = home.robot.held
+    assert returned.symbol == "pill_box_returned", returned.reason
+    assert where.parent == "high_shelf" and held is None
+    assert rest[2] == pytest.approx(1.75 + 0.025, abs=0.005)  # standing on the shelf top
+    assert up[2] > 0.99
+    assert np.linalg.norm(rest[:2] - np.array(returned.detail["spot"])) < 0.08
