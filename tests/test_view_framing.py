@@ -18,6 +18,7 @@ from carebook.ui.view_framing import (
     ASPECT,
     MARGIN,
     fit_distance,
+    frame_close,
     frame_house,
     sight_blocked,
     view_direction,
@@ -148,3 +149,29 @@ def test_a_recorded_drive_is_framed_whole(home):
     assert view.camera.occluded == sum(blocked_by_sampling(eye, p, home.layout) for p in path)
     assert view.camera.occluded <= len(path) // 4
     assert all(np.abs(project(p, eye, target)).max() < 1.0 for p in path)
+
+
+def test_a_closeup_shows_the_hand_near_and_unhidden(home):
+    view = HomeView(home, camera="closeup")
+    hand = home.robot.link_pose("grasp_frame")[0]
+    camera = view.camera
+    assert view.preset == "closeup" and camera.occluded == 0
+    assert camera.target == pytest.approx(hand)
+    assert np.linalg.norm(camera.offset) < 3.5  # near: the overview stands ~10 m off
+    assert not blocked_by_sampling(camera.eye, hand, home.layout)
+    overview = frame_house(home.layout, [hand], fov=VIEWER_FOV)
+    assert np.linalg.norm(camera.offset) < 0.5 * np.linalg.norm(overview.offset)
+
+
+def test_a_closeup_behind_a_wall_turns_round_to_see_it():
+    layout = load_layout("default")
+    corner = np.array((0.5, 0.5, 0.6))  # in the house's south-west corner
+    first = view_direction(-135.0, 50.0)  # the direction tried first: through the walls
+    assert sight_blocked(corner + 1.5 * first, corner, layout.wall_segments())
+    camera = frame_close(layout, [corner], fov=VIEWER_FOV)
+    box = tuple(corner)
+    assert camera.occluded == 0
+    assert not blocked_by_sampling(camera.eye, box, layout)
+    places = np.array([project(np.array(box) + d, camera.eye, camera.target)
+                       for d in [(0.6, 0.6, 0.0), (-0.6, -0.6, 0.0)]])
+    assert np.abs(places).max() <= 1.0  # the room round the focus is in the frame

@@ -13,7 +13,7 @@ their transforms in step with :meth:`HomeView.update`.  Two back ends:
 
 :class:`EpisodeRecorder` samples body poses while the home runs and turns them into a
 meshcat animation (played back in the static page too).  Camera presets: ``"top"``,
-``"overview"`` and ``"robot_eye"``.
+``"overview"``, ``"closeup"`` and ``"robot_eye"``.
 """
 
 from __future__ import annotations
@@ -48,13 +48,19 @@ from carebook.ui.playback import (
     playback_timeline,
 )
 from carebook.ui.scene_labels import draw_labels
-from carebook.ui.view_framing import ASPECT, CameraPose, frame_from_above, frame_house
+from carebook.ui.view_framing import (
+    ASPECT,
+    CameraPose,
+    frame_close,
+    frame_from_above,
+    frame_house,
+)
 
 if TYPE_CHECKING:
     from carebook.home import Home
 
 STATIC = ("floor", "wall-", "floor-")  # body-name prefixes that never move
-PRESETS = ("top", "overview", "robot_eye")
+PRESETS = ("top", "overview", "closeup", "robot_eye")
 VIEWER_FOV = 75.0  # [deg] vertical field of view of meshcat's default camera
 
 
@@ -156,9 +162,12 @@ class HomeView:
         The home to show.
     live
         Start a meshcat server (for JupyterLab); otherwise build a static scene.
+    camera
+        The preset the view opens on (:meth:`set_camera`): the overview by default.
     """
 
-    def __init__(self, home: Home, live: bool = False, labels: bool = True) -> None:
+    def __init__(self, home: Home, live: bool = False, labels: bool = True,
+                 camera: str = "overview") -> None:
         self.home = home
         self.window = None if live else StaticWindow()
         with contextlib.redirect_stdout(io.StringIO()):  # the server's URL: in the cell
@@ -170,7 +179,7 @@ class HomeView:
         self.build()
         self.preset = "overview"
         self.camera: CameraPose | None = None
-        self.set_camera("overview")  # a view opens framed on the house and the robot
+        self.set_camera(camera)  # a view opens framed on the house and the robot
 
     # -- scene ------------------------------------------------------------------------
     def build(self) -> None:
@@ -229,7 +238,7 @@ class HomeView:
     # -- camera -------------------------------------------------------------------------
     def set_camera(self, preset: str = "overview", focus: Sequence[Sequence[float]] | None = None,
                    aspect: float = ASPECT) -> CameraPose:
-        """Point the viewer's camera: ``"top"``, ``"overview"`` or ``"robot_eye"``.
+        """Point the viewer's camera: ``"top"``, ``"overview"``, ``"closeup"``, ``"robot_eye"``.
 
         Parameters
         ----------
@@ -237,7 +246,9 @@ class HomeView:
             ``"top"``: straight down on the whole house, centred, world +y up the
             screen; ``"overview"``: an oblique view of the whole house, from the
             direction (south-west first) in which the ``focus`` points are not behind a
-            wall (:func:`carebook.ui.view_framing.frame_house`); ``"robot_eye"``: from
+            wall (:func:`carebook.ui.view_framing.frame_house`); ``"closeup"``: near the
+            ``focus`` points (by default the robot's hand), from a direction in which no
+            wall hides them (:func:`~carebook.ui.view_framing.frame_close`); ``"robot_eye"``: from
             the robot's RGB-D camera, with its field of view.
         focus
             World points ``(x, y, z)`` [m] the overview must show; by default the
@@ -291,6 +302,9 @@ class HomeView:
         if preset == "overview":
             points = self.focus_points() if focus is None else focus
             return frame_house(layout, points, fov=VIEWER_FOV, aspect=aspect)
+        if preset == "closeup":
+            points = [self.home.robot.link_pose("grasp_frame")[0]] if focus is None else focus
+            return frame_close(layout, points, fov=VIEWER_FOV, aspect=aspect)
         if preset == "robot_eye":
             pos, quat = self.home.robot.link_pose("rgbd_camera_link")
             x, y, z, w = quat

@@ -99,6 +99,26 @@ def frame_house(layout: Layout, focus: Sequence[Sequence[float]] = (), *, fov: f
     """The overview camera: about the house's centre, the whole house in the frame, the
     ``focus`` points (world ``(x, y, z)`` [m]) in sight where any direction allows it."""
     corners, target = _house_box(layout)
+    return _clearest(layout, corners, target, focus, fov, aspect)
+
+
+def frame_close(layout: Layout, focus: Sequence[Sequence[float]], *, fov: float,
+                aspect: float = ASPECT, room: float = 0.6) -> CameraPose:
+    """A close-up camera: about the centre of the ``focus`` points (the hand and the pill
+    box, say), near enough that they and ``room`` [m] round them fill the frame, from
+    the first direction in which no wall hides them."""
+    points = np.array(focus, dtype=float).reshape(-1, 3)
+    low, high = points.min(axis=0) - room, points.max(axis=0) + room
+    corners = np.array([[x, y, z] for x in (low[0], high[0]) for y in (low[1], high[1])
+                        for z in (max(low[2], 0.0), high[2])])
+    return _clearest(layout, corners, points.mean(axis=0), points, fov, aspect)
+
+
+def _clearest(layout: Layout, corners: np.ndarray, target: np.ndarray,
+              focus: Sequence[Sequence[float]], fov: float, aspect: float) -> CameraPose:
+    """Looking at ``target`` with ``corners`` just in frame: the first direction of
+    :data:`ELEVATIONS` x :data:`AZIMUTHS` whose sight lines to ``focus`` cross no wall,
+    else the one crossing fewest."""
     walls = layout.wall_segments()
     points = [np.asarray(p, dtype=float) for p in focus]
     best = None
