@@ -24,6 +24,7 @@ import numpy as np
 from carebook.home.behaviour import ACTIVITIES, BehaviourProfile, Intention
 from carebook.home.bullet import pb
 from carebook.home.errors import HomeError
+from carebook.home.give_way import GiveWay
 
 if TYPE_CHECKING:
     from carebook.home.world import Home
@@ -66,7 +67,10 @@ class Person:
         self.seat = home.layout.person_start
         x, y = home.layout.spots[self.seat]
         self.position = np.array([x, y], dtype=float)
+        self.velocity = np.zeros(2)  # [m/s] over the last step
         self.yaw = 0.0
+        #: waits for and steps aside from the robot in the way (:mod:`~.give_way`)
+        self.give_way = GiveWay(home)
         self.hand = self._body_to_world(HAND_REST)
         self.holding: str | None = None
         self.activity = "sitting"
@@ -234,9 +238,10 @@ class Person:
             else:
                 self.start(intention.activity)
         self.moving = False
-        budget = dt
+        budget, before = dt, self.position.copy()
         while self.queue and budget > 0:
             budget = self._run(self.queue[0], budget)
+        self.velocity = (self.position - before) / dt if dt > 0 else np.zeros(2)
         if not self.queue and self.activity not in ("idle", "sitting", "in_bed", "outside"):
             self.activity = {"go_to_bed": "in_bed", "go_to_door": "outside"}.get(
                 self.activity, "sitting" if self._at(self.seat) else "idle")
@@ -328,7 +333,17 @@ class Person:
             if dist > 1e-9:
                 self.yaw = math.atan2(delta[1], delta[0])
             step = min(dist, speed * budget)
-            self.position = self.position + (delta / dist * step if dist > 1e-9 else 0.0)
+            new = self.position + (delta / dist * step if dist > 1e-9 else 0.0)
+            if not self.give_way.allows(self.position, new):  # the robot is in the way
+                if self.give_way.skip(self.position, act.path):
+                    act.path.pop(0)
+                    continue
+                aside = self.give_way.spot_aside(self.position, delta)
+                if aside is None:
+                    return 0.0  # wait this step out
+                act.path.insert(0, aside)
+                continue
+            self.position = new
             budget -= step / speed
             self.moving = self.moving or step > 0
             if dist - step <= 1e-9:

@@ -43,6 +43,11 @@ class RobotOptions:
     laser_rays: int = 360  # rays over 360°
     laser_min_range: float = 0.3  # [m] rays start outside the base footprint
     laser_max_range: float = 8.0  # [m]
+    #: the proximity ring (a care robot's bumper-level sonar/IR ring): rays that start on
+    #: the base's outline, so it sees what lies inside the laser's minimum range
+    proximity_rays: int = 36  # rays over 360°
+    proximity_range: float = 0.5  # [m] reach beyond the outline
+    proximity_heights: tuple[float, ...] = (0.1, 0.25)  # [m] above the floor
     camera_width: int = 320  # [px]
     camera_height: int = 240  # [px]
     camera_fov: float = 58.0  # [deg] vertical field of view (RGB-D sensor)
@@ -326,6 +331,12 @@ class Robot:
         ranges = o.laser_min_range + fraction * (o.laser_max_range - o.laser_min_range)
         ranges[hits < 0] = o.laser_max_range
         return LaserScan(time, angles, ranges, hits)
+
+    def proximity_scan(self, time: float = 0.0) -> LaserScan:
+        """The proximity ring (:func:`carebook.home.proximity.proximity_scan`)."""
+        from carebook.home.proximity import proximity_scan
+
+        return proximity_scan(self, time)
 
     def camera_image(self, time: float = 0.0, width: int | None = None,
                      height: int | None = None) -> CameraImage:

@@ -26,6 +26,7 @@ import numpy as np
 from carebook.home.behaviour import BehaviourProfile, Intention, make_routine, profile, scenario
 from carebook.home.bullet import pb
 from carebook.home.clock import Clock, Schedule, duration
+from carebook.home.contacts import ContactMonitor
 from carebook.home.grid import OccupancyGrid, occupancy_grid
 from carebook.home.layout import Layout, load_layout
 from carebook.home.paths import RouteGraph
@@ -110,6 +111,9 @@ class Home:
                                  intentions)
             self.bodies["person"] = self.person.body
             self.bodies["person_hand"] = self.person.hand_body
+            #: robot-person contacts and near misses, logged after every step
+            self.contacts = ContactMonitor(self.robot)
+            self.contacts.watch("person", self.person.body, lambda: self.person.velocity)
             self.hub = Hub(seed=int(hub_seed.generate_state(1)[0]))
             self.sensors: dict[str, MotionSensor | ContactSensor] = {}
             for spec in self.layout.sensors:
@@ -364,6 +368,7 @@ class Home:
         self.advance(self.clock.next_showing(time) - self.clock.now)
 
     def _after_step(self) -> None:
+        self.contacts.poll(self.clock.now)
         self._poll()
         for callback in list(self._listeners):
             callback(self)

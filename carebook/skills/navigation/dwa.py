@@ -21,6 +21,22 @@ IEEE RAM 4(1), 1997 — as the seed uses it:
    ``[0, 1]``.  When ``V_safe`` is empty the robot stops and asks for a new global plan
    (*StopAndReplan*).
 
+Around people three things are added (issue 18; Fox et al. 1997 §III-B keep only
+velocities that can stop short of an obstacle — here short of a *clearance* around it):
+
+5. *Clearance*: a velocity is admissible only if the robot polygon grown by
+   ``clearance`` (:func:`~.clearance.grow_polygon`) can still brake before it meets a
+   point — the robot never plans to come closer than the clearance.  Points already
+   inside that band keep only the plain collision test (so the robot can leave them).
+6. *Predicted motion*: people tracked over the last scans (``movers``: position,
+   constant velocity, radius) enter the time to collision by sampling the robot's arc
+   and their straight walk (:func:`~.clearance.moving_time_to_collision`); against a
+   walking person the robot must be able to stop a full braking time early.
+7. *Hard stop*: when anything is within ``stop_margin`` of the polygon now, the robot
+   stops; it may then only turn or drive away — a velocity from standstill that opens
+   the gap over ``escape_time`` and collides with nothing — or it stays stopped
+   (``command`` is ``None``, ``hard_stop`` is True).
+
 Everything is vectorised with numpy over velocity samples × obstacle points × polygon
 edges; there is no Python loop over velocities.
 """
@@ -31,6 +47,13 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.spatial import ConvexHull
+
+from carebook.skills.navigation.clearance import (
+    arc_poses,
+    grow_polygon,
+    moving_time_to_collision,
+    polygon_distance,
+)
 
 TWO_PI = 2.0 * np.pi
 
@@ -54,6 +77,11 @@ class DwaOptions:
     weight_speed: float = 0.35  # [-] w2
     weight_distance: float = 0.6  # [-] w3
     local_window: float = 3.0  # [m] side of the square local map around the robot
+    clearance: float = 0.05  # [m] admissible velocities brake before coming this close
+    stop_margin: float = 0.03  # [m] anything closer than this: hard stop
+    escape_time: float = 0.3  # [s] a turn-away must open the gap over this time
+    prediction_horizon: float = 2.0  # [s] how far people's walks are predicted
+    prediction_step: float = 0.1  # [s] sampling of the predicted motions
 
 
 @dataclass(frozen=True)
@@ -74,6 +102,8 @@ class DwaResult:
     utility: np.ndarray  # (nv, nw) [-] V = w1 H + w2 S + w3 D, for every sample
     value: np.ndarray  # (nv, nw) [-] V on V_safe, nan elsewhere
     command: tuple[float, float] | None  # (v, ω) or None: StopAndReplan
+    hard_stop: bool = False  # something was within stop_margin: stopped or turning away
+    gap: float = float("inf")  # [m] nearest obstacle point or person to the polygon now
 
     @property
     def stop_and_replan(self) -> bool:
@@ -241,8 +271,9 @@ def evaluate(
     polygon: np.ndarray,
     options: DwaOptions | None = None,
     window: tuple[np.ndarray, np.ndarray] | None = None,
+    movers: np.ndarray | None = None,
 ) -> DwaResult:
-    """One ``DW_update`` of Algorithm 1.
+    """One ``DW_update`` of Algorithm 1, with clearance, predicted motion and hard stop.
 
     Parameters
     ----------
@@ -253,36 +284,133 @@ def evaluate(
     goal
         Local goal ``(x, y)`` in the map, taken from the global path [m].
     obstacles
-        ``(P, 2)`` obstacle points in the map (laser, local map) [m]; only those in
-        the square local window around the robot are used.
+        ``(P, 2)`` obstacle points in the map (laser, proximity ring, local map) [m];
+        only those in the square local window around the robot are used.
     polygon
         The robot's convex floor polygon in its own frame (:func:`robot_polygon`).
     options
-        Limits, sampling and weights.
+        Limits, sampling, weights and margins.
     window
         Velocity grids ``(v, ω)`` to evaluate instead of the dynamic window (e.g. the
         whole velocity space, to draw the utility like the seed's Fig. 7).
+    movers
+        ``(K, 5)`` people in the map: ``x, y, vx, vy, radius`` [m, m/s, m], predicted
+        at constant velocity; ``None`` or empty: none.
     """
     o = options or DwaOptions()
+    pose = np.asarray(pose, dtype=float)
     v, w = window if window is not None else dynamic_window(*velocity, o)
     vv, ww = np.meshgrid(v, w, indexing="ij")
-    local = to_robot_frame(np.asarray(pose, dtype=float), obstacles)
+    local = to_robot_frame(pose, obstacles)
     local = local[np.all(np.abs(local) <= o.local_window / 2.0, axis=1)]
-    ttc = time_to_collision(polygon, local, vv.ravel(), ww.ravel()).reshape(vv.shape)
+    people = _movers_in_robot_frame(pose, movers)
+    goal_local = to_robot_frame(pose, goal)[0]
+    gap = _gap(polygon, local, people)
+    ttc, margin_ttc = _times_to_collision(polygon, local, people, vv.ravel(), ww.ravel(), o)
+    ttc, margin_ttc = ttc.reshape(vv.shape), margin_ttc.reshape(vv.shape)
     # LeadsToCollision / IsDangerous: react for one period, then brake on the arc
     braking = np.maximum(np.abs(vv) / o.max_accel, np.abs(ww) / o.max_yaw_accel)
     moving = (np.abs(vv) > 1e-9) | (np.abs(ww) > 1e-9)
-    safe = moving & (ttc > o.period + braking / 2.0 + o.safety_time)
-    heading = _heading_utility(vv, ww, to_robot_frame(np.asarray(pose), goal)[0], o)
+    safe = moving & (ttc > o.period + braking / 2.0 + o.safety_time) & (margin_ttc > 0.0)
+    heading = _heading_utility(vv, ww, goal_local, o)
     speed = np.clip(vv / o.max_speed, 0.0, 1.0)
     distance = np.minimum(ttc, o.horizon) / o.horizon
+    utility = o.weight_heading * heading + o.weight_speed * speed + o.weight_distance * distance
+    hard_stop = gap < o.stop_margin
+    if hard_stop:
+        return _escape(polygon, local, people, goal_local, gap, o)
+    value = np.where(safe, utility, np.nan)
+    command = None
+    if safe.any():
+        i, j = np.unravel_index(np.nanargmax(value), value.shape)
+        command = (float(vv[i, j]), float(ww[i, j]))
+    return DwaResult(v, w, ttc, heading, speed, distance, safe, utility, value, command,
+                     False, gap)
+
+
+def _movers_in_robot_frame(pose: np.ndarray, movers: np.ndarray | None) -> np.ndarray:
+    """``(K, 5)`` people in the map → the robot's frame (positions and velocities)."""
+    if movers is None or len(movers) == 0:
+        return np.zeros((0, 5))
+    movers = np.asarray(movers, dtype=float).reshape(-1, 5)
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    vel = np.c_[c * movers[:, 2] + s * movers[:, 3], -s * movers[:, 2] + c * movers[:, 3]]
+    return np.c_[to_robot_frame(pose, movers[:, :2]), vel, movers[:, 4]]
+
+
+def _gap(polygon: np.ndarray, local: np.ndarray, people: np.ndarray) -> float:
+    """Distance [m] from the polygon to the nearest point or person's disc now."""
+    gaps = [np.inf]
+    if len(local):
+        gaps.append(float(polygon_distance(local, polygon).min()))
+    if len(people):
+        gaps.append(float((polygon_distance(people[:, :2], polygon) - people[:, 4]).min()))
+    return min(gaps)
+
+
+def _times_to_collision(polygon: np.ndarray, local: np.ndarray, people: np.ndarray,
+                        v: np.ndarray, w: np.ndarray, o: DwaOptions
+                        ) -> tuple[np.ndarray, np.ndarray]:
+    """``t_i`` against points and people, and the slack left by the clearance test:
+    ``margin_ttc - stopping time`` (> 0: the velocity keeps the clearance)."""
+    ttc = time_to_collision(polygon, local, v, w)
+    braking = np.maximum(np.abs(v) / o.max_accel, np.abs(w) / o.max_yaw_accel)
+    stopping = o.period + braking / 2.0 + o.safety_time
+    slack = np.full(v.shape, np.inf)
+    if o.clearance > 0.0 and len(local):
+        outside = polygon_distance(local, polygon) >= o.clearance  # inside the band: plain test
+        grown = grow_polygon(polygon, o.clearance)
+        slack = time_to_collision(grown, local[outside], v, w) - stopping
+    if len(people):
+        horizon = o.prediction_horizon
+        ttc = np.minimum(ttc, moving_time_to_collision(polygon, people, v, w, horizon,
+                                                       o.prediction_step))
+        margin = moving_time_to_collision(polygon, people, v, w, horizon, o.prediction_step,
+                                          clearance=o.clearance)
+        # a walking person does not stop when the robot does: a full braking time early
+        slack = np.minimum(slack, margin - (o.period + braking + o.safety_time))
+    return ttc, slack
+
+
+def _escape(polygon: np.ndarray, local: np.ndarray, people: np.ndarray, goal: np.ndarray,
+            gap: float, o: DwaOptions) -> DwaResult:
+    """The hard stop: from standstill, only a velocity that opens the gap over
+    ``escape_time`` and hits nothing meanwhile; none: stay stopped (``command=None``)."""
+    v, w = dynamic_window(0.0, 0.0, o)
+    vv, ww = np.meshgrid(v, w, indexing="ij")
+    flat_v, flat_w = vv.ravel(), ww.ravel()
+    t = o.escape_time
+    end = arc_poses(flat_v, flat_w, np.array([t]))[:, 0]  # (S, 3) pose after t
+    c, s = np.cos(end[:, 2])[:, None], np.sin(end[:, 2])[:, None]
+    gaps = np.full(flat_v.shape, np.inf)
+    near = local[polygon_distance(local, polygon) < o.stop_margin + 0.5] if len(local) else local
+    if len(near):
+        rel = near[None] - end[:, None, :2]
+        moved = np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]],
+                         axis=-1)
+        gaps = np.minimum(gaps, polygon_distance(moved, polygon).min(axis=1))
+    if len(people):
+        rel = people[None, :, :2] + t * people[None, :, 2:4] - end[:, None, :2]
+        moved = np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]],
+                         axis=-1)
+        gaps = np.minimum(gaps, (polygon_distance(moved, polygon) - people[None, :, 4]).min(1))
+    ttc = time_to_collision(polygon, local, flat_v, flat_w)
+    if len(people):
+        ttc = np.minimum(ttc, moving_time_to_collision(polygon, people, flat_v, flat_w, t,
+                                                       o.prediction_step / 2))
+    moving = (np.abs(flat_v) > 1e-9) | (np.abs(flat_w) > 1e-9)
+    safe = (moving & (gaps > gap + 1e-3) & (ttc > t)).reshape(vv.shape)
+    heading = _heading_utility(vv, ww, goal, o)
+    speed = np.clip(vv / o.max_speed, 0.0, 1.0)
+    distance = np.minimum(gaps.reshape(vv.shape) - gap, 0.1) / 0.1  # how much it opens
     utility = o.weight_heading * heading + o.weight_speed * speed + o.weight_distance * distance
     value = np.where(safe, utility, np.nan)
     command = None
     if safe.any():
         i, j = np.unravel_index(np.nanargmax(value), value.shape)
         command = (float(vv[i, j]), float(ww[i, j]))
-    return DwaResult(v, w, ttc, heading, speed, distance, safe, utility, value, command)
+    return DwaResult(v, w, ttc.reshape(vv.shape), heading, speed, distance, safe, utility,
+                     value, command, True, gap)
 
 
 def _heading_utility(

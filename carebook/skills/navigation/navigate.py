@@ -53,6 +53,7 @@ from carebook.skills.navigation.parking import (
     largest_clear_spot,
     select_parking,
 )
+from carebook.skills.navigation.people_tracks import PeopleTracks
 
 if TYPE_CHECKING:
     from carebook.home import Home
@@ -78,6 +79,7 @@ class NavigationOutcome:
     detail: str = ""
     parking: ParkingResult | None = None
     door_graph_plans: int = 0  # replans answered by the door graph (a doorway was blocked)
+    hard_stops: int = 0  # control periods in which something was inside the stop margin
 
     @property
     def succeeded(self) -> bool:
@@ -106,6 +108,8 @@ class Navigator:
         free = np.isfinite(self.costmap.cost)
         _, self._nearest_free = ndimage.distance_transform_edt(~free, return_indices=True)
         self._static_points = self.costmap.obstacle_points(sensed=False)
+        #: people around the robot, tracked over the last scans (their predicted motion)
+        self.people = PeopleTracks(self._static_points)
         self._count = 0  # navigations so far (indexes the localisation error draws)
         self._bias = (0.0, 0.0)
 
@@ -204,6 +208,8 @@ class Navigator:
                       if o.localisation_error else (0.0, 0.0))
         self._count += 1
         self.forget_sightings()
+        self.people.reset()
+        self._hard_stops = 0
         if not self.costmap.is_free(goal[:2]):
             return self._outcome("goal_unreachable", goal, detail="goal is in an obstacle")
         planner = DoorAwarePlanner(self.graph, self.doors, self._start_cell(),
@@ -225,7 +231,8 @@ class Navigator:
                                  waypoints, accuracy, "timeout")
             believed = self.believed_pose()
             scan = home.robot.laser_scan(now)
-            hits = scan.points(tuple(believed))
+            hits = self.close_range_points(scan, believed)
+            movers = self.people.step(now, scan, tuple(believed)) if o.predict_people else None
             # (half a control period of slack: the clock rounds its time, so ``now``
             # may land an ulp short of ``next_replan`` and stretch a period to three)
             due = now >= next_replan - o.control_period / 2
@@ -247,14 +254,16 @@ class Navigator:
             remaining = float(np.hypot(*(goal[:2] - believed[:2])))
             if remaining < o.approach_distance:
                 break
-            if cut_since is not None:
-                command = None
+            if cut_since is not None and self._free_run(waypoints, believed) < o.queue_distance:
+                command = None  # cut close ahead: wait (drive on to queue behind a far cut)
             else:
                 limit = max(o.min_speed_limit, min(o.dwa.max_speed, o.slow_down * remaining))
                 step = dwa.evaluate(believed, velocity, self._local_goal(waypoints, believed),
                                     hits, polygon,
-                                    replace(o.dwa, max_speed=limit, period=o.control_period))
+                                    replace(o.dwa, max_speed=limit, period=o.control_period),
+                                    movers=movers)
                 command = step.command
+                self._hard_stops += step.hard_stop
             if command is None:
                 stops += cut_since is None
                 home.robot.stop()
@@ -271,6 +280,24 @@ class Navigator:
         trajectory.append(np.array(home.robot.base_pose()))
         return self._end("succeeded", goal, t0, travelled, replans, stops, trajectory,
                          waypoints, accuracy)
+
+    def close_range_points(self, scan: object, believed: np.ndarray) -> np.ndarray:
+        """The laser's returns and the proximity ring's (what lies inside the laser's
+        minimum range, :mod:`carebook.home.proximity`) as world points."""
+        points = scan.points(tuple(believed))
+        if not self.options.close_range_sensing:
+            return points
+        ring = self.home.robot.proximity_scan(scan.time)
+        return np.vstack([points, ring.points(tuple(believed))])
+
+    def _free_run(self, waypoints: np.ndarray, believed: np.ndarray) -> float:
+        """How far [m] the last path runs from the robot before a lethal cell."""
+        nearest = int(np.argmin(np.hypot(*(waypoints - believed[:2]).T)))
+        ahead = waypoints[nearest:]
+        row, col = self.costmap.world_to_cell(ahead)
+        blocked = ~np.isfinite(self.costmap.cost[row, col])
+        steps = np.r_[0.0, np.cumsum(np.hypot(*np.diff(ahead, axis=0).T))]
+        return float(steps[np.argmax(blocked)]) if blocked.any() else math.inf
 
     def _parkable(self, xy: np.ndarray) -> bool:
         """A parking position: free in the cost map and indoors (the grid's margin
@@ -335,7 +362,8 @@ class Navigator:
                     break  # not worth a spin for a few millimetres
                 self._turn_to(bearing)
                 continue
-            hits = self.home.robot.laser_scan(self.home.clock.now).points(tuple(believed))
+            hits = self.close_range_points(self.home.robot.laser_scan(self.home.clock.now),
+                                           believed)
             local = dwa.to_robot_frame(believed, hits)
             speed = min(o.dwa.max_speed, remaining * math.cos(error) / o.control_period)
             ttc = dwa.time_to_collision(polygon, local, np.array([speed]), np.zeros(1))[0]
@@ -383,7 +411,8 @@ class Navigator:
         return NavigationOutcome(reason, goal, true, self.believed_pose(),
                                  self.home.clock.now - t0, travelled, replans, stops,
                                  np.array(trajectory), waypoints, detail,
-                                 door_graph_plans=self._door_plans)
+                                 door_graph_plans=self._door_plans,
+                                 hard_stops=self._hard_stops)
 
     def _outcome(self, reason: str, goal: np.ndarray, detail: str = "",
                  parking: ParkingResult | None = None) -> NavigationOutcome:

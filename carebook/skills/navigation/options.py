@@ -54,6 +54,9 @@ class NavigationOptions:
     grasp_accuracy: float = 0.04  # [m] the pill box needs cm accuracy (§5)
     grasp_yaw_accuracy: float = math.radians(1.5)  # [rad]
     blocked_patience: float = 8.0  # [s] how long to wait for a cut path to reopen
+    #: [m] while the path is cut farther ahead than this the robot drives on along it
+    #: (queueing behind people who walk on); closer, it waits (inf: always waits)
+    queue_distance: float = 0.8
     timeout: float = 120.0  # [s] simulated time per navigation
     candidates_tried: int = 6  # [-] parking candidates checked for a path
     min_speed_limit: float = 0.05  # [m/s] floor of the slow-down limit near the goal
@@ -71,3 +74,6 @@ class NavigationOptions:
     person_extent: float = 0.3  # [m] the person's own radius: it does not block the sight
     surface_margin: float = 0.05  # [m] added to the reach across a surface to an object
     localisation_error: LocalisationError | None = None
+    #: the proximity ring's returns join the laser's (what lies inside its minimum range)
+    close_range_sensing: bool = True
+    predict_people: bool = True  # people tracked over the scans enter the DWA as movers

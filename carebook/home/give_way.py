@@ -1,0 +1,125 @@
+"""How a walking person reacts to the care robot in their way: wait, then step aside.
+
+People in the simulated home are moved kinematically, so nothing in pybullet stops a
+person from walking through the robot.  Real people — and people with dementia, who may
+hesitate longer — stop before a robot that blocks their way and, if it stays, step to
+the side to let it pass (the social-force picture of Helbing and Molnár, Phys. Rev. E 51,
+1995: a repulsion from obstacles in the walking direction).  :class:`GiveWay` is that
+rule for one walker:
+
+* a step that would bring the walker within ``keep`` metres of the robot's outline
+  *and* closer than they are now is not taken — the walker waits (walking away from the
+  robot, or past it at a distance, is always allowed);
+* after waiting ``patience`` seconds the walker looks for a way round: a point beside
+  the robot, or a spot ``aside`` metres to the left or right of their way (the side
+  away from the robot first), free of walls and furniture in the home's occupancy grid
+  and reached without closing in on the robot, and walks there before walking on.
+
+The robot is seen as the disc of its base (``Robot.footprint_radius``) around its base
+pose: a person judges the robot's body, not its arm.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from carebook.home.world import Home
+
+
+@dataclass(frozen=True)
+class GiveWayOptions:
+    """What a walker keeps from the robot and how long they wait before stepping aside."""
+
+    keep: float = 0.15  # [m] gap to the robot's outline a walker does not walk into
+    patience: float = 1.5  # [s] waiting before stepping aside
+    aside: float = 0.45  # [m] how far a walker steps to the side
+    body_radius: float = 0.2  # [m] the walker's own radius
+
+
+class GiveWay:
+    """The give-way rule of one walker in ``home`` (see the module docstring)."""
+
+    def __init__(self, home: Home, options: GiveWayOptions | None = None) -> None:
+        self.home = home
+        self.options = options or GiveWayOptions()
+        self.waiting_since: float | None = None
+        self.waits = 0  # times the walker stopped for the robot
+        self.steps_aside = 0
+        self._grid = None
+
+    def gap(self, position: np.ndarray) -> float:
+        """Distance [m] from a walker at ``position`` to the robot's base outline."""
+        robot = self.home.robot
+        x, y, _ = robot.base_pose()
+        return (math.hypot(position[0] - x, position[1] - y) - robot.footprint_radius
+                - self.options.body_radius)
+
+    def allows(self, position: np.ndarray, new_position: np.ndarray) -> bool:
+        """True if stepping from ``position`` to ``new_position`` keeps clear of the robot;
+        False starts (or continues) a wait."""
+        after = self.gap(new_position)
+        if after >= self.options.keep or after >= self.gap(position) - 1e-9:
+            self.waiting_since = None
+            return True
+        if self.waiting_since is None:
+            self.waiting_since = self.home.clock.now
+            self.waits += 1
+        return False
+
+    def spot_aside(self, position: np.ndarray, heading: np.ndarray) -> np.ndarray | None:
+        """Where to step once the wait has lasted ``patience``; ``None`` while still
+        waiting or when no way is free.
+
+        Tried in order, the side away from the robot first: a point beside the robot
+        (to walk round it), then a point up to ``aside`` metres to the side of
+        ``heading`` (the farthest that is free);
+        each must be reachable in a straight line free of walls and furniture and
+        without coming closer to the robot than the walker is now (or ``keep``).
+        """
+        o = self.options
+        if self.waiting_since is None or self.home.clock.now - self.waiting_since < o.patience:
+            return None
+        norm = float(np.hypot(*heading))
+        if norm < 1e-9:
+            return None
+        position = np.asarray(position, dtype=float)
+        left = np.array([-heading[1], heading[0]]) / norm
+        robot = np.asarray(self.home.robot.base_pose()[:2])
+        sides = (left, -left) if float(left @ (position - robot)) >= 0 else (-left, left)
+        around = self.home.robot.footprint_radius + o.body_radius + o.keep + 0.1
+        candidates = [robot + around * side for side in sides]
+        candidates += [position + k * o.aside * side for side in sides
+                       for k in (1.0, 0.75, 0.5, 0.3)]  # as far to the side as is free
+        floor = min(o.keep, self.gap(position)) - 1e-6
+        for spot in candidates:
+            along = [position + s * (spot - position) for s in np.linspace(0.0, 1.0, 6)]
+            if self._free(position, spot) and min(self.gap(p) for p in along) >= floor:
+                self.waiting_since = None
+                self.steps_aside += 1
+                return spot
+        return None
+
+    def skip(self, position: np.ndarray, path: list) -> bool:
+        """True if the walker's next way point stands where the robot is (within
+        ``keep`` of it) and the one after it can be walked to straight: then it is the
+        one to head for."""
+        if len(path) < 2 or self.gap(np.asarray(path[0], dtype=float)) >= self.options.keep:
+            return False
+        return self._free(np.asarray(position, dtype=float), np.asarray(path[1], dtype=float))
+
+    def _free(self, start: np.ndarray, spot: np.ndarray) -> bool:
+        """No wall or furniture within the body radius along ``start → spot``."""
+        if self._grid is None:
+            self._grid = self.home.occupancy_grid()
+        r = self.options.body_radius
+        ring = r * np.c_[np.cos(np.arange(8) * math.pi / 4), np.sin(np.arange(8) * math.pi / 4)]
+        for s in np.linspace(0.0, 1.0, 5):
+            centre = start + s * (spot - start)
+            if any(self._grid.occupied(*p) for p in np.vstack([centre, centre + ring])):
+                return False
+        return True

@@ -1,0 +1,101 @@
+"""Clearance of the robot's floor polygon from obstacles that stand still and that move.
+
+The dynamic window approach as Fox, Burgard and Thrun state it (IEEE RAM 4(1) 1997,
+§III-B "admissible velocities") keeps a velocity only if the robot can stop *before*
+reaching an obstacle; seed 001 §4.1.2 prunes ``V_admissible`` by the time to collision
+``t_i`` of the robot polygon.  Around people that is not enough: a robot that may stop a
+millimetre short of a person still touches them when they shift their weight.  This
+module supplies the three things the local planner (:mod:`~.dwa`) adds for that:
+
+* :func:`grow_polygon` — the polygon grown by a clearance (its Minkowski sum with a disc,
+  enclosed by a convex polygon), so that "the grown polygon meets a point" reads "the
+  robot comes closer than the clearance to it";
+* :func:`polygon_distance` — the distance from points to the convex polygon (``0``
+  inside), for the hard stop ("something is inside the safety margin now");
+* :func:`moving_time_to_collision` — the time to collision with *moving* discs (people
+  tracked over the last scans, constant velocity), by sampling the robot's arc and each
+  disc's straight line at a fixed time step: there is no closed form for a translating
+  disc against a rotating polygon, and at 0.05 s steps the robot moves at most 2.5 cm.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def grow_polygon(polygon: np.ndarray, clearance: float, sides: int = 16) -> np.ndarray:
+    """The convex CCW polygon ``polygon`` grown outwards by ``clearance`` [m].
+
+    Each vertex is replaced by a ``sides``-gon of circumradius ``clearance / cos(π/sides)``
+    (which encloses the disc of radius ``clearance``), and the convex hull is taken.
+    """
+    from carebook.skills.navigation.dwa import robot_polygon  # convex hull, CCW
+
+    if clearance <= 0.0:
+        return np.asarray(polygon, dtype=float)
+    k = np.arange(sides) * (2.0 * np.pi / sides)
+    ring = clearance / np.cos(np.pi / sides) * np.c_[np.cos(k), np.sin(k)]
+    return robot_polygon((np.asarray(polygon)[:, None, :] + ring[None]).reshape(-1, 2))
+
+
+def polygon_distance(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
+    """Distance [m] from each point ``(..., 2)`` to the convex CCW ``polygon`` (``0``
+    inside or on it); any leading shape of ``points`` is kept."""
+    points = np.asarray(points, dtype=float)
+    a = np.asarray(polygon, dtype=float)
+    d = np.roll(a, -1, axis=0) - a  # (E, 2)
+    rel = points[..., None, :] - a  # (..., E, 2)
+    s = np.clip(np.einsum("...ej,ej->...e", rel, d) / np.einsum("ej,ej->e", d, d), 0.0, 1.0)
+    gap = rel - s[..., None] * d
+    dist = np.sqrt(np.einsum("...ej,...ej->...e", gap, gap)).min(axis=-1)
+    cross = d[:, 0] * rel[..., 1] - d[:, 1] * rel[..., 0]
+    return np.where(np.all(cross >= 0.0, axis=-1), 0.0, dist)
+
+
+def arc_poses(v: np.ndarray, w: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """``(S, T, 3)`` poses ``(x, y, θ)`` in the start frame after driving each ``(v, ω)``
+    for each of ``times`` [s] (exact arcs; straight lines where ``ω ≈ 0``)."""
+    v, w = np.asarray(v, dtype=float)[:, None], np.asarray(w, dtype=float)[:, None]
+    theta = w * times[None, :]
+    turning = np.abs(w) > 1e-9
+    safe_w = np.where(turning, w, 1.0)
+    x = np.where(turning, v / safe_w * np.sin(theta), v * times[None, :])
+    y = np.where(turning, v / safe_w * (1.0 - np.cos(theta)), 0.0)
+    return np.stack([x, y, theta], axis=-1)
+
+
+def moving_time_to_collision(polygon: np.ndarray, movers: np.ndarray, v: np.ndarray,
+                             w: np.ndarray, horizon: float, step: float = 0.05,
+                             clearance: float = 0.0) -> np.ndarray:
+    """First time [s] each ``(v[i], w[i])`` brings the polygon within ``clearance`` of a
+    moving disc (``inf``: not within ``horizon``; ``0``: already within).
+
+    Parameters
+    ----------
+    polygon
+        ``(E, 2)`` the robot's convex CCW floor polygon, robot frame [m].
+    movers
+        ``(K, 5)`` discs in the robot frame at time 0: ``x, y, vx, vy, radius`` [m, m/s, m]
+        (a person tracked over the last scans, moving on at constant velocity).
+    v, w
+        ``(S,)`` velocity samples [m/s, rad/s].
+    horizon, step
+        How far ahead [s] and how finely [s] the motions are sampled.
+    clearance
+        Extra gap [m] that counts as a collision.
+    """
+    v = np.asarray(v, dtype=float)
+    movers = np.asarray(movers, dtype=float).reshape(-1, 5)
+    if movers.shape[0] == 0:
+        return np.full(v.shape, np.inf)
+    times = np.arange(0.0, horizon + step / 2, step)  # (T,)
+    poses = arc_poses(v, w, times)  # (S, T, 3)
+    centres = movers[None, :, :2] + times[:, None, None] * movers[None, :, 2:4]  # (T, K, 2)
+    rel = centres[None] - poses[:, :, None, :2]  # (S, T, K, 2)
+    c, s = np.cos(poses[..., 2])[..., None], np.sin(poses[..., 2])[..., None]
+    local = np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]],
+                     axis=-1)  # mover centres in the robot's frame at each time
+    hit = polygon_distance(local, polygon) < movers[None, None, :, 4] + clearance  # (S, T, K)
+    hit = hit.any(axis=2)
+    first = np.argmax(hit, axis=1)
+    return np.where(hit.any(axis=1), times[first], np.inf)
