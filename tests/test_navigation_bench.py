@@ -13,7 +13,8 @@ from carebook.cli import main
 
 
 def test_bench_navigation_reports_its_figures(capsys: pytest.CaptureFixture) -> None:
-    args = ["bench", "navigation", "--json", "--seed", "3", "--insertions", "3", "--pairs", "2"]
+    args = ["bench", "navigation", "--json", "--seed", "3", "--insertions", "3", "--pairs", "2",
+            "--crowd-runs", "1"]
     assert main(args) == 0
     figures = json.loads(capsys.readouterr().out)
     assert figures["dwa_step_ms"] > 0
@@ -54,3 +55,10 @@ def test_bench_navigation_reports_its_figures(capsys: pytest.CaptureFixture) -> 
             assert success["pairs"] == 2
             assert sum(success["outcomes"].values()) == 2
             assert success["succeeded"] == success["outcomes"].get("succeeded", 0) / 2
+    for name in ("corridor", "doorway"):
+        crowd = figures["crowd"][name]
+        assert crowd["runs"] == 1 and crowd["safety"] is True
+        assert sum(crowd["outcomes"].values()) == 1
+        assert crowd["robot_contacts"] == 0  # the target
+        assert crowd["success_rate"] == crowd["outcomes"].get("succeeded", 0)
+    assert "crowd_before" not in figures  # only with --before

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 import statistics
-from dataclasses import dataclass, replace
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
@@ -149,3 +149,10 @@ def crowd_figures(scenario: str, runs: int, seed: int = 0, safety: bool = True
         sum(r.person_contacts for r in done), sum(r.near_misses for r in done),
         min((r.min_gap for r in done), default=math.inf),
         statistics.median(ok) if ok else math.nan, dict(sorted(outcomes.items())))
+
+
+def crowd_json(scenario: str, runs: int, seed: int = 0, safety: bool = True) -> dict:
+    """:func:`crowd_figures` as JSON-ready data (no infinities: ``None`` for none)."""
+    out = asdict(crowd_figures(scenario, runs, seed, safety))
+    return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+            for k, v in out.items()}

@@ -24,7 +24,13 @@ apartment:
 
 * **DWA step** with 200 obstacle points in the local window (≤ 5 ms);
 * **success rate** of the navigate skill over seeded start/goal pairs in both layouts,
-  without and with the localisation error of seed 001 §5 (±5 cm lateral, ±2°) injected.
+  without and with the localisation error of seed 001 §5 (±5 cm lateral, ±2°) injected;
+* **crowd** (issue 18; :mod:`carebook.bench.crowd`): ``--crowd-runs`` seeded runs of a
+  crowded 1.2 m corridor (five people walking at 0–1 m/s) and of a person in a doorway —
+  robot-caused contacts (target 0), person-caused contacts, near misses under 5 cm,
+  the smallest gap and the success rate; ``--before`` adds the same seeds without the
+  close-range safety (laser only, no clearance, no hard stop, no predicted motion,
+  people who do not give way).
 
 Times are medians of this process's CPU time (``time.process_time``: the machine may be
 shared, and wall-clock time would count the other programs' turns); everything else is
@@ -53,6 +59,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="obstacles per kind and layout")
     parser.add_argument("--pairs", type=arguments.count(0), default=100,
                         help="start/goal pairs per layout for the success rate (0: skip)")
+    parser.add_argument("--crowd-runs", type=arguments.count(0), default=100,
+                        help="seeded runs per crowd scenario (corridor, doorway; 0: skip)")
+    parser.add_argument("--before", action="store_true",
+                        help="also run the crowd scenarios without the close-range safety")
 
 
 def run(args: argparse.Namespace) -> int:

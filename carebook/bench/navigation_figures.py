@@ -51,6 +51,14 @@ def run_figures(args: argparse.Namespace) -> int:
         error = LocalisationError(seed=args.seed)
         figures["success_localisation_error"] = {
             name: success_rate(name, args.seed, args.pairs, error) for name in LAYOUTS}
+    crowd_runs = getattr(args, "crowd_runs", 0)
+    if crowd_runs:
+        from carebook.bench.crowd import SCENARIOS, crowd_json
+
+        figures["crowd"] = {n: crowd_json(n, crowd_runs, args.seed) for n in SCENARIOS}
+        if getattr(args, "before", False):
+            figures["crowd_before"] = {n: crowd_json(n, crowd_runs, args.seed, safety=False)
+                                       for n in SCENARIOS}
     if args.json:
         print(json.dumps(figures, indent=2))
     else:
@@ -280,3 +288,11 @@ def _print(f: dict) -> None:
         for name, s in f.get(key, {}).items():
             print(f"success {name}{label}: {s['succeeded']:.0%} of {s['pairs']} pairs "
                   f"{s['outcomes']} ({s['wall_s']:.0f} s)")
+    for key, label in (("crowd", ""), ("crowd_before", " (before: no close-range safety)")):
+        for name, c in f.get(key, {}).items():
+            gap = "none under 5 cm" if c["min_gap"] is None else f"{c['min_gap'] * 100:.1f} cm"
+            print(f"crowd {name}{label}: {c['runs']} runs, robot-caused contacts "
+                  f"{c['robot_contacts']} (target 0; in {c['runs_with_robot_contact']} runs), "
+                  f"person-caused {c['person_contacts']}, near misses <5 cm "
+                  f"{c['near_misses']}, smallest gap {gap}, success "
+                  f"{c['success_rate']:.0%} {c['outcomes']}")
