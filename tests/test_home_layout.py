@@ -159,7 +159,7 @@ def test_a_folder_or_an_unknown_name_is_a_layout_error(tmp_path: Path) -> None:
     for path in (folder, tmp_path):
         with pytest.raises(LayoutError, match="is a folder"):
             load_layout(path)
-    with pytest.raises(LayoutError, match="shipped layouts: apartment, default"):
+    with pytest.raises(LayoutError, match="shipped layouts: apartment, corridor, default"):
         load_layout("nope")
 
 

@@ -90,9 +90,11 @@ def test_grown_polygon_and_distance_agree() -> None:
     points = rng.uniform(-0.6, 0.6, size=(500, 2))
     inside = dwa.points_in_polygon(points, grown)
     dist = polygon_distance(points, ROBOT)
-    # the grown polygon holds every point within 0.1 m, and nothing beyond ~0.1/cos(π/16)
+    # the grown square holds every point within 0.1 m, and nothing beyond its mitred
+    # corners (0.1·√2 out); along the sides it is exactly 0.1 m out
     assert np.all(inside[dist <= 0.1])
-    assert not np.any(inside[dist > 0.1 / math.cos(math.pi / 16) + 1e-9])
+    assert not np.any(inside[dist > 0.1 * math.sqrt(2) + 1e-9])
+    assert np.abs(grown).max(axis=0) == pytest.approx([0.35, 0.35])
     # distance to a square, by hand
     assert polygon_distance(np.array([[0.55, 0.0], [0.55, 0.55], [0.1, 0.1]]), ROBOT) == \
         pytest.approx([0.3, math.hypot(0.3, 0.3), 0.0])

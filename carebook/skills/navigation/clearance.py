@@ -7,8 +7,8 @@ reaching an obstacle; seed 001 §4.1.2 prunes ``V_admissible`` by the time to co
 millimetre short of a person still touches them when they shift their weight.  This
 module supplies the three things the local planner (:mod:`~.dwa`) adds for that:
 
-* :func:`grow_polygon` — the polygon grown by a clearance (its Minkowski sum with a disc,
-  enclosed by a convex polygon), so that "the grown polygon meets a point" reads "the
+* :func:`grow_polygon` — the polygon grown by a clearance (a mitred offset, which
+  encloses its Minkowski sum with a disc), so that "the grown polygon meets a point" reads "the
   robot comes closer than the clearance to it";
 * :func:`polygon_distance` — the distance from points to the convex polygon (``0``
   inside), for the hard stop ("something is inside the safety margin now");
@@ -23,19 +23,24 @@ from __future__ import annotations
 import numpy as np
 
 
-def grow_polygon(polygon: np.ndarray, clearance: float, sides: int = 16) -> np.ndarray:
+def grow_polygon(polygon: np.ndarray, clearance: float) -> np.ndarray:
     """The convex CCW polygon ``polygon`` grown outwards by ``clearance`` [m].
 
-    Each vertex is replaced by a ``sides``-gon of circumradius ``clearance / cos(π/sides)``
-    (which encloses the disc of radius ``clearance``), and the convex hull is taken.
+    Every edge moves out by ``clearance`` along its normal and neighbouring edges meet
+    in a mitre: vertex ``p`` with the outward normals ``n1, n2`` of its two edges goes to
+    ``p + clearance (n1 + n2) / (1 + n1·n2)``.  The result has as many edges as the
+    polygon (the time to collision costs the same) and encloses its Minkowski sum with
+    the disc of radius ``clearance``; at a vertex it reaches ``clearance / cos(α/2)``
+    out, ``α`` the turn of the outline there (a right-angled corner: 1.41 × clearance).
     """
-    from carebook.skills.navigation.dwa import robot_polygon  # convex hull, CCW
-
+    polygon = np.asarray(polygon, dtype=float)
     if clearance <= 0.0:
-        return np.asarray(polygon, dtype=float)
-    k = np.arange(sides) * (2.0 * np.pi / sides)
-    ring = clearance / np.cos(np.pi / sides) * np.c_[np.cos(k), np.sin(k)]
-    return robot_polygon((np.asarray(polygon)[:, None, :] + ring[None]).reshape(-1, 2))
+        return polygon
+    d = np.roll(polygon, -1, axis=0) - polygon  # edge i runs from vertex i to i + 1
+    n = np.c_[d[:, 1], -d[:, 0]] / np.hypot(d[:, 0], d[:, 1])[:, None]  # outward (CCW)
+    n_in, n_out = np.roll(n, 1, axis=0), n  # the edges before and after each vertex
+    cos = np.einsum("ij,ij->i", n_in, n_out)
+    return polygon + clearance * (n_in + n_out) / (1.0 + cos)[:, None]
 
 
 def polygon_distance(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:

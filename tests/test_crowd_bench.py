@@ -1,0 +1,44 @@
+"""The crowd scenarios of ``carebook bench navigation`` (issue 18, items 2 and 6) and the
+tracking of walking people that feeds the local planner (item 1)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from carebook.bench.crowd import run_scenario
+from carebook.home import Home
+from carebook.home.passersby import add_passerby
+from carebook.skills.navigation.home_geometry import home_costmap
+from carebook.skills.navigation.people_tracks import PeopleTracks
+
+
+def test_walking_people_are_tracked_with_their_velocity() -> None:
+    with Home("corridor", script=[]) as home:
+        home.robot.set_base_pose(0.7, 0.65, 0.0)
+        walker = add_passerby(home, "w", [(8.5, 0.45)], 0.6, start=(2.5, 0.45))
+        tracks = PeopleTracks(home_costmap(home).obstacle_points(sensed=False))
+        for _ in range(20):  # 2 s of scans at 10 Hz
+            home.step()
+            home.step()
+            movers = tracks.step(home.clock.now, home.robot.laser_scan(home.clock.now),
+                                 home.robot.base_pose())
+        (mover,) = movers
+        assert np.hypot(*(mover[:2] - walker.position)) < 0.15
+        assert mover[2:4] == pytest.approx([0.6, 0.0], abs=0.15)
+        assert mover[4] >= 0.2  # at least the body's radius
+
+
+def test_unknown_scenario_is_refused() -> None:
+    with pytest.raises(ValueError, match="corridor"):
+        run_scenario("stairs", 0)
+
+
+def test_doorway_with_close_range_safety_touches_nobody() -> None:
+    after = run_scenario("doorway", 1)
+    assert after.succeeded
+    assert after.robot_contacts == after.person_contacts == 0
+    assert after.hard_stops > 0  # the person came close; the robot stopped for them
+    before = run_scenario("doorway", 1, safety=False)  # the same seed as it stood before
+    assert before.person_contacts >= 1  # the person walked through the robot
+
