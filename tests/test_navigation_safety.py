@@ -54,7 +54,7 @@ def test_the_issue_reproducer_no_longer_drives_forward(reproducer: Home) -> None
         step = dwa.evaluate(pose, velocity, np.array([3.0, 2.0]), points, polygon)
         assert step.hard_stop
         assert step.gap < 0.03
-        assert step.command is None or step.command[0] == 0.0  # stop, or turn in place
+        assert step.command is None or step.command[0] <= 0.0  # stop, turn or back off
     # the same update on the laser alone is today's bug: a forward command
     blind = dwa.evaluate(pose, (0.26, 0.0), np.array([3.0, 2.0]),
                          robot.laser_scan().points(tuple(pose)), polygon)

@@ -8,14 +8,16 @@ millimetre short of a person still touches them when they shift their weight.  T
 module supplies the three things the local planner (:mod:`~.dwa`) adds for that:
 
 * :func:`grow_polygon` — the polygon grown by a clearance (a mitred offset, which
-  encloses its Minkowski sum with a disc), so that "the grown polygon meets a point" reads "the
-  robot comes closer than the clearance to it";
+  encloses its Minkowski sum with a disc), so that "the grown polygon meets a point" reads
+  "the robot comes closer than the clearance to it" (for drawing the band and for tests;
+  the planner measures the gaps on the braking arcs, :mod:`~.braking_gap`);
 * :func:`polygon_distance` — the distance from points to the convex polygon (``0``
   inside), for the hard stop ("something is inside the safety margin now");
-* :func:`moving_time_to_collision` — the time to collision with *moving* discs (people
-  tracked over the last scans, constant velocity), by sampling the robot's arc and each
-  disc's straight line at a fixed time step: there is no closed form for a translating
-  disc against a rotating polygon, and at 0.05 s steps the robot moves at most 2.5 cm.
+* :func:`moving_gaps` / :func:`moving_time_to_collision` — the gap to and time to
+  collision with *moving* discs (people tracked over the last scans, constant
+  velocity), by sampling the robot's arc and each disc's straight line at a fixed time
+  step: there is no closed form for a translating disc against a rotating polygon, and
+  at 0.05 s steps the robot moves at most 2.5 cm.
 """
 
 from __future__ import annotations
@@ -69,6 +71,27 @@ def arc_poses(v: np.ndarray, w: np.ndarray, times: np.ndarray) -> np.ndarray:
     return np.stack([x, y, theta], axis=-1)
 
 
+def moving_gaps(polygon: np.ndarray, movers: np.ndarray, v: np.ndarray, w: np.ndarray,
+                times: np.ndarray) -> np.ndarray:
+    """``(S, T)`` smallest gap [m] between the polygon driving each ``(v[s], w[s])`` and
+    the moving discs at each of ``times`` [s] (negative: overlapping; ``inf``: no disc).
+
+    ``movers`` is ``(K, 5)``: ``x, y, vx, vy, radius`` in the robot frame at time 0 [m,
+    m/s, m] (a person tracked over the last scans, moving on at constant velocity).
+    """
+    v = np.asarray(v, dtype=float)
+    movers = np.asarray(movers, dtype=float).reshape(-1, 5)
+    if movers.shape[0] == 0:
+        return np.full((v.size, len(times)), np.inf)
+    poses = arc_poses(v, w, times)  # (S, T, 3)
+    centres = movers[None, :, :2] + times[:, None, None] * movers[None, :, 2:4]  # (T, K, 2)
+    rel = centres[None] - poses[:, :, None, :2]  # (S, T, K, 2)
+    c, s = np.cos(poses[..., 2])[..., None], np.sin(poses[..., 2])[..., None]
+    local = np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]],
+                     axis=-1)  # mover centres in the robot's frame at each time
+    return (polygon_distance(local, polygon) - movers[None, None, :, 4]).min(axis=2)
+
+
 def moving_time_to_collision(polygon: np.ndarray, movers: np.ndarray, v: np.ndarray,
                              w: np.ndarray, horizon: float, step: float = 0.05,
                              clearance: float = 0.0) -> np.ndarray:
@@ -80,8 +103,7 @@ def moving_time_to_collision(polygon: np.ndarray, movers: np.ndarray, v: np.ndar
     polygon
         ``(E, 2)`` the robot's convex CCW floor polygon, robot frame [m].
     movers
-        ``(K, 5)`` discs in the robot frame at time 0: ``x, y, vx, vy, radius`` [m, m/s, m]
-        (a person tracked over the last scans, moving on at constant velocity).
+        ``(K, 5)`` discs in the robot frame at time 0 (:func:`moving_gaps`).
     v, w
         ``(S,)`` velocity samples [m/s, rad/s].
     horizon, step
@@ -89,18 +111,7 @@ def moving_time_to_collision(polygon: np.ndarray, movers: np.ndarray, v: np.ndar
     clearance
         Extra gap [m] that counts as a collision.
     """
-    v = np.asarray(v, dtype=float)
-    movers = np.asarray(movers, dtype=float).reshape(-1, 5)
-    if movers.shape[0] == 0:
-        return np.full(v.shape, np.inf)
     times = np.arange(0.0, horizon + step / 2, step)  # (T,)
-    poses = arc_poses(v, w, times)  # (S, T, 3)
-    centres = movers[None, :, :2] + times[:, None, None] * movers[None, :, 2:4]  # (T, K, 2)
-    rel = centres[None] - poses[:, :, None, :2]  # (S, T, K, 2)
-    c, s = np.cos(poses[..., 2])[..., None], np.sin(poses[..., 2])[..., None]
-    local = np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]],
-                     axis=-1)  # mover centres in the robot's frame at each time
-    hit = polygon_distance(local, polygon) < movers[None, None, :, 4] + clearance  # (S, T, K)
-    hit = hit.any(axis=2)
+    hit = moving_gaps(polygon, movers, v, w, times) < clearance
     first = np.argmax(hit, axis=1)
     return np.where(hit.any(axis=1), times[first], np.inf)

@@ -24,10 +24,13 @@ IEEE RAM 4(1), 1997 — as the seed uses it:
 Around people three things are added (issue 18; Fox et al. 1997 §III-B keep only
 velocities that can stop short of an obstacle — here short of a *clearance* around it):
 
-5. *Clearance*: a velocity is admissible only if the robot polygon grown by
-   ``clearance`` (:func:`~.clearance.grow_polygon`) can still brake before it meets a
-   point — the robot never plans to come closer than the clearance.  Points already
-   inside that band keep only the plain collision test (so the robot can leave them).
+5. *Clearance*: a velocity is admissible only if the robot polygon, on its arc up to
+   its stopping time, stays ``clearance`` away from every point — the robot never plans
+   to come closer than the clearance.  When something is already inside it (a person
+   stepped close, a doorframe), a velocity may not close that gap (a turn on the spot
+   by at most ``clearance_slack``), so the robot can turn, drive along and out of the
+   band but not creep further in.  The gaps come from a distance field of the points
+   (:func:`~.braking_gap.braking_gaps`).
 6. *Predicted motion*: people tracked over the last scans (``movers``: position,
    constant velocity, radius) enter the time to collision by sampling the robot's arc
    and their straight walk (:func:`~.clearance.moving_time_to_collision`); against a
@@ -43,14 +46,15 @@ edges; there is no Python loop over velocities.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.spatial import ConvexHull
 
+from carebook.skills.navigation.braking_gap import braking_gaps
 from carebook.skills.navigation.clearance import (
     arc_poses,
-    grow_polygon,
+    moving_gaps,
     moving_time_to_collision,
     polygon_distance,
 )
@@ -76,10 +80,20 @@ class DwaOptions:
     weight_heading: float = 1.0  # [-] w1
     weight_speed: float = 0.35  # [-] w2
     weight_distance: float = 0.6  # [-] w3
+    #: [-] w4 (issue 18): closeness of the look-ahead pose to the global path, when one is
+    #: given — without it the heading to the local goal cuts corners onto doorframes
+    weight_path: float = 0.5
+    path_reach: float = 0.5  # [m] farther from the path than this earns nothing
     local_window: float = 3.0  # [m] side of the square local map around the robot
     clearance: float = 0.05  # [m] admissible velocities brake before coming this close
+    #: [m] with something already inside the clearance, a turn on the spot may close the
+    #: gap by this much (the outline is a polygon whose corners swing out); driving may not
+    clearance_slack: float = 0.01
     stop_margin: float = 0.03  # [m] anything closer than this: hard stop
     escape_time: float = 0.3  # [s] a turn-away must open the gap over this time
+    #: [m/s] an escape (hard stop, or the navigator backing off when stuck) may reverse
+    #: this fast: the laser and the proximity ring see all round
+    reverse_speed: float = 0.1
     prediction_horizon: float = 2.0  # [s] how far people's walks are predicted
     prediction_step: float = 0.1  # [s] sampling of the predicted motions
 
@@ -272,6 +286,8 @@ def evaluate(
     options: DwaOptions | None = None,
     window: tuple[np.ndarray, np.ndarray] | None = None,
     movers: np.ndarray | None = None,
+    escape: bool = False,
+    path: np.ndarray | None = None,
 ) -> DwaResult:
     """One ``DW_update`` of Algorithm 1, with clearance, predicted motion and hard stop.
 
@@ -296,6 +312,15 @@ def evaluate(
     movers
         ``(K, 5)`` people in the map: ``x, y, vx, vy, radius`` [m, m/s, m], predicted
         at constant velocity; ``None`` or empty: none.
+    escape
+        Back off as after a hard stop (turn or drive — forward or backward — so as to
+        open the gap to the nearest thing) whatever the gap: the navigator's way out of
+        a dead end and of a standoff with a person.
+    path
+        ``(N, 2)`` points of the global path near the robot, in the map [m]: adds
+        ``w4·P``, ``P = 1 − min(d, path_reach) / path_reach`` with ``d`` the distance
+        of the look-ahead pose from the path (the trajectory scoring of ROS's DWA
+        local planner; the seed's Algorithm 1 has only H, S and D).
     """
     o = options or DwaOptions()
     pose = np.asarray(pose, dtype=float)
@@ -305,20 +330,24 @@ def evaluate(
     local = local[np.all(np.abs(local) <= o.local_window / 2.0, axis=1)]
     people = _movers_in_robot_frame(pose, movers)
     goal_local = to_robot_frame(pose, goal)[0]
+    path_local = None if path is None or len(path) == 0 else to_robot_frame(pose, path)
     gap = _gap(polygon, local, people)
-    ttc, margin_ttc = _times_to_collision(polygon, local, people, vv.ravel(), ww.ravel(), o)
-    ttc, margin_ttc = ttc.reshape(vv.shape), margin_ttc.reshape(vv.shape)
+    ttc, keeps = _times_to_collision(polygon, local, people, vv.ravel(), ww.ravel(), o)
+    ttc, keeps = ttc.reshape(vv.shape), keeps.reshape(vv.shape)
     # LeadsToCollision / IsDangerous: react for one period, then brake on the arc
     braking = np.maximum(np.abs(vv) / o.max_accel, np.abs(ww) / o.max_yaw_accel)
     moving = (np.abs(vv) > 1e-9) | (np.abs(ww) > 1e-9)
-    safe = moving & (ttc > o.period + braking / 2.0 + o.safety_time) & (margin_ttc > 0.0)
+    safe = moving & (ttc > o.period + braking / 2.0 + o.safety_time) & keeps
     heading = _heading_utility(vv, ww, goal_local, o)
     speed = np.clip(vv / o.max_speed, 0.0, 1.0)
     distance = np.minimum(ttc, o.horizon) / o.horizon
     utility = o.weight_heading * heading + o.weight_speed * speed + o.weight_distance * distance
+    if path_local is not None:
+        utility = utility + o.weight_path * _path_utility(vv, ww, o.heading_lookahead,
+                                                          path_local, o)
     hard_stop = gap < o.stop_margin
-    if hard_stop:
-        return _escape(polygon, local, people, goal_local, gap, o)
+    if hard_stop or escape:
+        return _escape(polygon, local, people, goal_local, gap, o, hard_stop, path_local)
     value = np.where(safe, utility, np.nan)
     command = None
     if safe.any():
@@ -351,32 +380,43 @@ def _gap(polygon: np.ndarray, local: np.ndarray, people: np.ndarray) -> float:
 def _times_to_collision(polygon: np.ndarray, local: np.ndarray, people: np.ndarray,
                         v: np.ndarray, w: np.ndarray, o: DwaOptions
                         ) -> tuple[np.ndarray, np.ndarray]:
-    """``t_i`` against points and people, and the slack left by the clearance test:
-    ``margin_ttc - stopping time`` (> 0: the velocity keeps the clearance)."""
+    """``t_i`` against points and people, and whether each velocity keeps the clearance
+    while it brakes (True: admissible as far as the clearance goes).
+
+    Against the points the braking arc may not come closer than ``clearance`` — or, when
+    something is already inside it, closer than it is now less ``clearance_slack``
+    (:func:`~.braking_gap.braking_gaps`).  Against a walking person, who does not stop
+    when the robot does, the clearance must hold a full braking time early."""
     ttc = time_to_collision(polygon, local, v, w)
     braking = np.maximum(np.abs(v) / o.max_accel, np.abs(w) / o.max_yaw_accel)
     stopping = o.period + braking / 2.0 + o.safety_time
-    slack = np.full(v.shape, np.inf)
+    keeps = np.ones(v.shape, dtype=bool)
     if o.clearance > 0.0 and len(local):
-        outside = polygon_distance(local, polygon) >= o.clearance  # inside the band: plain test
-        grown = grow_polygon(polygon, o.clearance)
-        slack = time_to_collision(grown, local[outside], v, w) - stopping
+        now = min(o.clearance, float(polygon_distance(local, polygon).min()))
+        # inside the clearance: no closer at all, but for a turn on the spot's corners
+        need = now - np.where(np.abs(v) > 1e-9, 1e-4, o.clearance_slack)
+        keeps = braking_gaps(polygon, local, v, w, stopping, now) >= need
     if len(people):
-        horizon = o.prediction_horizon
-        ttc = np.minimum(ttc, moving_time_to_collision(polygon, people, v, w, horizon,
-                                                       o.prediction_step))
-        margin = moving_time_to_collision(polygon, people, v, w, horizon, o.prediction_step,
-                                          clearance=o.clearance)
-        # a walking person does not stop when the robot does: a full braking time early
-        slack = np.minimum(slack, margin - (o.period + braking + o.safety_time))
-    return ttc, slack
+        times = np.arange(0.0, o.prediction_horizon + o.prediction_step / 2, o.prediction_step)
+        gaps = moving_gaps(polygon, people, v, w, times)  # (S, T)
+        ttc = np.minimum(ttc, _first(gaps < 0.0, times))
+        margin = _first(gaps < o.clearance, times)
+        keeps &= margin - (o.period + braking + o.safety_time) > 0.0
+    return ttc, keeps
+
+
+def _first(hit: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """``(S,)`` first of ``times`` at which ``hit (S, T)`` holds; ``inf``: never."""
+    return np.where(hit.any(axis=1), times[np.argmax(hit, axis=1)], np.inf)
 
 
 def _escape(polygon: np.ndarray, local: np.ndarray, people: np.ndarray, goal: np.ndarray,
-            gap: float, o: DwaOptions) -> DwaResult:
-    """The hard stop: from standstill, only a velocity that opens the gap over
-    ``escape_time`` and hits nothing meanwhile; none: stay stopped (``command=None``)."""
-    v, w = dynamic_window(0.0, 0.0, o)
+            gap: float, o: DwaOptions, hard_stop: bool = True,
+            path: np.ndarray | None = None) -> DwaResult:
+    """The hard stop: from standstill, only a velocity (backing up at most
+    ``reverse_speed``) that opens the gap over ``escape_time`` and hits nothing
+    meanwhile; none: stay stopped (``command=None``)."""
+    v, w = dynamic_window(0.0, 0.0, replace(o, min_speed=-o.reverse_speed))
     vv, ww = np.meshgrid(v, w, indexing="ij")
     flat_v, flat_w = vv.ravel(), ww.ravel()
     t = o.escape_time
@@ -404,13 +444,24 @@ def _escape(polygon: np.ndarray, local: np.ndarray, people: np.ndarray, goal: np
     speed = np.clip(vv / o.max_speed, 0.0, 1.0)
     distance = np.minimum(gaps.reshape(vv.shape) - gap, 0.1) / 0.1  # how much it opens
     utility = o.weight_heading * heading + o.weight_speed * speed + o.weight_distance * distance
+    if path is not None:  # back towards the path
+        utility = utility + o.weight_path * _path_utility(vv, ww, t, path, o)
     value = np.where(safe, utility, np.nan)
     command = None
     if safe.any():
         i, j = np.unravel_index(np.nanargmax(value), value.shape)
         command = (float(vv[i, j]), float(ww[i, j]))
     return DwaResult(v, w, ttc.reshape(vv.shape), heading, speed, distance, safe, utility,
-                     value, command, True, gap)
+                     value, command, hard_stop, gap)
+
+
+def _path_utility(v: np.ndarray, w: np.ndarray, t: float, path: np.ndarray,
+                  options: DwaOptions) -> np.ndarray:
+    """P = 1 − min(d, path_reach) / path_reach, ``d`` from the pose after ``t`` seconds
+    to the nearest of the ``path`` points (robot frame)."""
+    end = arc_poses(v.ravel(), w.ravel(), np.array([t]))[:, 0, :2]  # (S, 2)
+    d = np.sqrt(((end[:, None, :] - path[None, :, :]) ** 2).sum(axis=-1)).min(axis=1)
+    return (1.0 - np.minimum(d, options.path_reach) / options.path_reach).reshape(v.shape)
 
 
 def _heading_utility(

@@ -96,6 +96,7 @@ class NavigationOutcome:
     doors_shut: tuple[str, ...] = ()  # doors the laser saw shut on the way (names)
     replan_log: tuple[Replan, ...] = ()  # every replan of the drive (:mod:`~.replan_log`)
     hard_stops: int = 0  # control periods in which something was inside the stop margin
+    back_offs: int = 0  # times the robot got nowhere and backed off (``stuck_time``)
 
     @property
     def succeeded(self) -> bool:
@@ -250,7 +251,7 @@ class Navigator:
         self._count += 1
         self.forget_sightings()
         self.people.reset()
-        self._hard_stops = 0
+        self._hard_stops = self._back_offs = 0
         if not self.costmap.is_free(goal[:2]):
             return self._outcome("goal_unreachable", goal, detail="goal is in an obstacle")
         planner = DoorAwarePlanner(self.graph, self.doors, self._start_cell(),
@@ -267,6 +268,7 @@ class Navigator:
         trajectory = [np.array(home.robot.base_pose())]
         velocity, next_replan = (0.0, 0.0), t0 + o.replan_period
         polygon = robot_footprint(home.robot, o.arm_ring)
+        mark, back_off_until = (t0, trajectory[0]), -math.inf  # last progress; backing off
         while True:
             now = home.clock.now
             if now - t0 > o.timeout:
@@ -304,14 +306,21 @@ class Navigator:
             remaining = float(np.hypot(*(goal[:2] - believed[:2])))
             if remaining < o.approach_distance:
                 break
-            if cut_since is not None and self._free_run(waypoints, believed) < o.queue_distance:
+            mark, stuck = self._progress(mark, trajectory[-1], now)
+            if stuck:
+                back_off_until = now + o.back_off_time
+                self._back_offs += 1
+            backing_off = now < back_off_until
+            if (cut_since is not None and not backing_off
+                    and self._free_run(waypoints, believed) < o.queue_distance):
                 command = None  # cut close ahead: wait (drive on to queue behind a far cut)
             else:
                 limit = max(o.min_speed_limit, min(o.dwa.max_speed, o.slow_down * remaining))
                 step = dwa.evaluate(believed, velocity, self._local_goal(waypoints, believed),
                                     hits, polygon,
                                     replace(o.dwa, max_speed=limit, period=o.control_period),
-                                    movers=movers)
+                                    movers=movers, escape=backing_off,
+                                    path=self._path_ahead(waypoints, believed))
                 command = step.command
                 self._hard_stops += step.hard_stop
             if command is None:
@@ -344,6 +353,19 @@ class Navigator:
             return points
         ring = self.home.robot.proximity_scan(scan.time)
         return np.vstack([points, ring.points(tuple(believed))])
+
+    def _progress(self, mark: tuple[float, np.ndarray], pose: np.ndarray, now: float
+                  ) -> tuple[tuple[float, np.ndarray], bool]:
+        """The last pose that counted as progress, and whether the robot has now got
+        nowhere (moved and turned too little) for ``stuck_time``."""
+        o = self.options
+        since, then = mark
+        turned = abs(math.remainder(float(pose[2] - then[2]), 2 * math.pi))
+        if float(np.hypot(*(pose[:2] - then[:2]))) > o.stuck_distance or turned > o.stuck_turn:
+            return (now, pose), False
+        if now - since > o.stuck_time:
+            return (now, pose), True
+        return mark, False
 
     def _free_run(self, waypoints: np.ndarray, believed: np.ndarray) -> float:
         """How far [m] the last path runs from the robot before a lethal cell."""
@@ -400,6 +422,13 @@ class Navigator:
                 return int(free_r[k] + r0) * cols + int(free_c[k] + c0)
             row, col = self._nearest_free[0][row, col], self._nearest_free[1][row, col]
         return int(row) * cols + int(col)
+
+    def _path_ahead(self, waypoints: np.ndarray, believed: np.ndarray) -> np.ndarray:
+        """The global path's points from the one nearest the robot to twice the local
+        goal's distance ahead (the DWA's path term)."""
+        nearest = int(np.argmin(np.hypot(*(waypoints - believed[:2]).T)))
+        cells = int(2 * self.options.lookahead / self.costmap.options.resolution) + 1
+        return waypoints[max(0, nearest - 2): nearest + cells]
 
     def _local_goal(self, waypoints: np.ndarray, believed: np.ndarray) -> np.ndarray:
         """The path point ``lookahead`` metres past the one nearest the robot."""
@@ -478,7 +507,7 @@ class Navigator:
                                  detail, door_graph_plans=self._door_plans,
                                  doors_shut=tuple(sorted(self._seen_shut)),
                                  replan_log=tuple(self._recorder.replans),
-                                 hard_stops=self._hard_stops)
+                                 hard_stops=self._hard_stops, back_offs=self._back_offs)
 
     def _outcome(self, reason: str, goal: np.ndarray, detail: str = "",
                  parking: ParkingResult | None = None) -> NavigationOutcome:

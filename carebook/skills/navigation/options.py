@@ -58,6 +58,12 @@ class NavigationOptions:
     #: (queueing behind people who walk on); closer, it waits (inf: always waits)
     queue_distance: float = 0.8
     timeout: float = 120.0  # [s] simulated time per navigation
+    #: [s] driving this long without getting anywhere (a dead end at a doorframe, a
+    #: standoff with a person): the robot backs off (``back_off_time``) and tries again
+    stuck_time: float = 3.0
+    stuck_distance: float = 0.05  # [m] moving less than this is getting nowhere ...
+    stuck_turn: float = 0.35  # [rad] ... and so is turning less than this
+    back_off_time: float = 1.5  # [s] of backing off or turning away (DWA escape)
     candidates_tried: int = 6  # [-] parking candidates checked for a path
     min_speed_limit: float = 0.05  # [m/s] floor of the slow-down limit near the goal
     # -- final approach and turn in place (a differential drive cannot converge by arcs)
