@@ -84,3 +84,43 @@ def test_a_close_pass_is_a_near_miss_with_its_gap(home: Home) -> None:
     (event,) = home.contacts.events()
     assert event.kind == "near_miss" and event.gap == pytest.approx(0.03, abs=0.005)
     assert event.end > event.time
+
+
+@pytest.fixture
+def corridor() -> Home:
+    with Home("corridor", script=[]) as h:
+        yield h
+
+
+def test_a_person_standing_in_a_corridor_makes_room_for_the_robot(corridor: Home) -> None:
+    # someone standing mid-corridor (1.2 m wide), the robot 0.8 m off, heading at them
+    corridor.robot.set_base_pose(3.25, 0.65, 0.0)
+    stander = add_passerby(corridor, "s", [(4.5, 0.7)], 0.0, start=(4.5, 0.7))
+    _run(corridor, 4.0)
+    assert stander.give_way.made_room == 1
+    assert stander.position[1] > 0.95  # stepped to the wall on their side of the robot's way
+    assert abs(stander.position[0] - 4.5) < 0.05  # sideways, not back
+    assert corridor.contacts.events() == []
+    stood = stander.position.copy()
+    corridor.robot.set_base_pose(4.0, 0.45, 0.0)  # level with them: not passed yet
+    _run(corridor, 1.0)
+    assert np.allclose(stander.position, stood)  # still standing aside
+    corridor.robot.set_base_pose(5.5, 0.45, 0.0)  # the robot has passed
+    _run(corridor, 1.0)
+    assert stander.give_way.made_room == 1  # does not step aside again for a robot gone by
+
+
+def test_a_walker_who_does_not_give_way_does_not_make_room(corridor: Home) -> None:
+    corridor.robot.set_base_pose(3.0, 0.65, 0.0)
+    stander = add_passerby(corridor, "s", [(4.5, 0.7)], 0.0, NOT_GIVING_WAY, start=(4.5, 0.7))
+    _run(corridor, 4.0)
+    assert stander.give_way.made_room == 0 and np.allclose(stander.position, (4.5, 0.7))
+
+
+def test_a_walker_turns_round_where_the_robot_stands_at_the_end_of_the_line(
+        corridor: Home) -> None:
+    corridor.robot.set_base_pose(0.7, 0.65, 0.0)  # on the walker's turning point
+    walker = add_passerby(corridor, "w", [(0.4, 0.65), (8.6, 0.65)], 0.8, start=(2.0, 0.65))
+    _run(corridor, 4.0)
+    assert walker.position[0] > 2.0  # turned round and walks east again
+    assert corridor.contacts.events() == []

@@ -140,3 +140,52 @@ def test_hard_stop_only_turns_away_or_stays() -> None:
     behind = -near
     away = dwa.evaluate(np.zeros(3), (0.0, 0.0), np.array([3.0, 0.0]), behind, ROBOT)
     assert away.hard_stop and away.command is not None and away.command[0] > 0
+
+
+def test_inside_the_clearance_the_robot_slides_along_but_not_below_the_floor() -> None:
+    options = dwa.DwaOptions()
+    gap = 0.04  # a wall beside the robot, inside the 5 cm clearance, above the 3.5 cm floor
+    wall = np.c_[np.linspace(-1.0, 1.0, 81), np.full(81, 0.25 + gap)]
+    step = dwa.evaluate(np.zeros(3), (0.2, 0.0), np.array([3.0, 0.0]), wall, ROBOT, options)
+    assert not step.hard_stop and step.command is not None
+    straight = int(np.argmin(np.abs(step.w)))
+    assert step.safe[step.v > 0, straight].all()  # driving along the wall is admissible
+    for i, j in zip(*np.nonzero(step.safe), strict=True):
+        braking = max(step.v[i] / options.max_accel, abs(step.w[j]) / options.max_yaw_accel)
+        stop = options.period + braking / 2 + options.safety_time
+        poses = arc_poses(step.v[i:i + 1], step.w[j:j + 1], np.linspace(0.0, stop, 5)[1:])[0]
+        gaps = [polygon_distance(dwa.to_robot_frame(p, wall), ROBOT).min() for p in poses]
+        assert min(gaps) >= options.clearance_floor - 1e-9
+    assert not step.safe[step.v > 0.15][:, step.w > 0.3].any()  # nor turning into it
+
+
+def test_below_the_floor_the_robot_does_not_creep_closer() -> None:
+    options = dwa.DwaOptions()
+    wall = np.c_[np.linspace(-1.0, 1.0, 81), np.full(81, 0.25 + 0.032)]
+    step = dwa.evaluate(np.zeros(3), (0.1, 0.0), np.array([3.0, 1.0]), wall, ROBOT, options)
+    assert not step.hard_stop  # 3.2 cm: above the stop margin
+    for i, j in zip(*np.nonzero(step.safe & (step.v[:, None] > 1e-9)), strict=True):
+        end = arc_poses(step.v[i:i + 1], step.w[j:j + 1], np.array([0.2]))[0, 0]
+        assert polygon_distance(dwa.to_robot_frame(end, wall), ROBOT).min() >= 0.032 - 1e-3
+
+
+def test_escape_backs_away_from_what_is_ahead() -> None:
+    ahead = _wall(0.25 + 0.08)  # 8 cm ahead: no hard stop, but the navigator is stuck
+    step = dwa.evaluate(np.zeros(3), (0.0, 0.0), np.array([3.0, 0.0]), ahead, ROBOT,
+                        escape=True)
+    assert not step.hard_stop and step.command is not None
+    end = arc_poses(np.array([step.command[0]]), np.array([step.command[1]]),
+                    np.array([0.3]))[0, 0]
+    assert polygon_distance(dwa.to_robot_frame(end, ahead), ROBOT).min() > 0.08
+    assert step.command[0] <= 0.0  # a wall right across: back off (or turn away)
+
+
+def test_the_path_term_pulls_back_towards_the_global_path() -> None:
+    goal = np.array([0.6, 0.0])
+    path = np.c_[np.linspace(0.0, 1.0, 21), np.full(21, -0.4)]  # the path runs to the right
+    plain = dwa.evaluate(np.zeros(3), (0.3, 0.0), goal, np.zeros((0, 2)), ROBOT)
+    pulled = dwa.evaluate(np.zeros(3), (0.3, 0.0), goal, np.zeros((0, 2)), ROBOT, path=path)
+    gain = pulled.utility - plain.utility  # w4·P: more for the arcs ending nearer the path
+    right, left = pulled.w < -1e-9, pulled.w > 1e-9
+    assert np.all(gain[:, right].mean(axis=1) > gain[:, left].mean(axis=1))
+    assert np.all(gain >= 0.0) and np.all(gain <= dwa.DwaOptions().weight_path)

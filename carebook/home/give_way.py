@@ -13,7 +13,14 @@ rule for one walker:
 * after waiting ``patience`` seconds the walker looks for a way round: a point beside
   the robot, or a spot ``aside`` metres to the left or right of their way (the side
   away from the robot first), free of walls and furniture in the home's occupancy grid
-  and reached without closing in on the robot, and walks there before walking on.
+  and reached without closing in on the robot, and walks there before walking on;
+* a walker the robot is heading for — standing, walking slowly ahead of it, or coming
+  towards it — who has had it within ``notice`` metres for ``patience`` seconds makes
+  room (:meth:`GiveWay.make_room`): steps up to ``aside`` metres to the side of the
+  robot's way they are on (as far as the walls let them) and stands there until the
+  robot has passed or ``wait_aside`` seconds have gone by, as people do for one another
+  in a narrow corridor.  A walker who does not keep clear (``keep = -inf``) does not
+  make room either.
 
 The robot is seen as the disc of its base (``Robot.footprint_radius``) around its base
 pose: a person judges the robot's body, not its arm.
@@ -39,6 +46,9 @@ class GiveWayOptions:
     patience: float = 1.5  # [s] waiting before stepping aside
     aside: float = 0.45  # [m] how far a walker steps to the side
     body_radius: float = 0.2  # [m] the walker's own radius
+    notice: float = 1.0  # [m] gap at which a walker the robot heads for notices it
+    heading_cone: float = math.radians(35.0)  # [rad] "heads for": the walker within this
+    wait_aside: float = 20.0  # [s] standing aside at most this long
 
 
 class GiveWay:
@@ -50,6 +60,9 @@ class GiveWay:
         self.waiting_since: float | None = None
         self.waits = 0  # times the walker stopped for the robot
         self.steps_aside = 0
+        self.made_room = 0  # times the walker stepped aside for the robot heading at them
+        self._noticed_since: float | None = None
+        self._aside: tuple[np.ndarray, np.ndarray, float] | None = None  # spot, way, since
         self._grid = None
 
     def gap(self, position: np.ndarray) -> float:
@@ -101,6 +114,44 @@ class GiveWay:
             if self._free(position, spot) and min(self.gap(p) for p in along) >= floor:
                 self.waiting_since = None
                 self.steps_aside += 1
+                return spot
+        return None
+
+    def make_room(self, position: np.ndarray) -> np.ndarray | None:
+        """Where the walker at ``position`` stands aside for the robot heading at them:
+        the spot (walk there, then stand) while making room, ``None`` otherwise (walk on).
+        """
+        o = self.options
+        if o.keep == -math.inf:
+            return None
+        position = np.asarray(position, dtype=float)
+        x, y, yaw = self.home.robot.base_pose()
+        robot = np.array([x, y])
+        now = self.home.clock.now
+        if self._aside is not None:
+            spot, way, since = self._aside
+            passed = float((robot - position) @ way) > 0.0 and self.gap(position) > o.keep
+            if passed or now - since > o.wait_aside:
+                self._aside = None
+                return None
+            return spot
+        way = np.array([math.cos(yaw), math.sin(yaw)])
+        ahead = position - robot
+        bearing = math.atan2(float(way[0] * ahead[1] - way[1] * ahead[0]), float(way @ ahead))
+        if self.gap(position) > o.notice or abs(bearing) > o.heading_cone:
+            self._noticed_since = None
+            return None
+        if self._noticed_since is None:
+            self._noticed_since = now
+        if now - self._noticed_since < o.patience:
+            return None
+        side = np.array([-way[1], way[0]]) * (1.0 if bearing >= 0 else -1.0)
+        for k in (1.0, 0.8, 0.6, 0.4, 0.25):  # as far to the side as is free
+            spot = position + k * o.aside * side
+            if self._free(position, spot):
+                self._aside = (spot, way, now)
+                self._noticed_since = None
+                self.made_room += 1
                 return spot
         return None
 

@@ -5,8 +5,10 @@ reminders, objects).  A :class:`Passerby` is simpler — a body of the same size
 walks back and forth along a line of way points at its own speed (``0``: it stands) —
 so scenarios can put several people in a corridor or a doorway.  Like the person, a
 passerby sees the robot and gives way (:class:`~carebook.home.give_way.GiveWay`: waits,
-then steps aside or walks round), and its contacts with the robot are logged by the
-home's :class:`~carebook.home.contacts.ContactMonitor`.
+then steps aside or walks round; makes room for a robot heading at them, even one who
+stands; turns round early where the robot stands at the end of the line), and its
+contacts with the robot are logged by the home's
+:class:`~carebook.home.contacts.ContactMonitor`.
 
 :func:`add_passerby` creates one in a home and has the home move it after every step.
 """
@@ -25,6 +27,9 @@ from carebook.home.person import BODY_HEIGHT, BODY_RADIUS
 
 if TYPE_CHECKING:
     from carebook.home.world import Home
+
+
+STEP_ASIDE_SPEED = 0.5  # [m/s] how fast one who stands steps aside for the robot
 
 
 class Passerby:
@@ -75,6 +80,10 @@ class Passerby:
         before, budget = self.position.copy(), dt * self.speed
         if self.home.clock.now < self.leave_at:
             budget = 0.0
+        aside = self.give_way.make_room(self.position)
+        if aside is not None:  # step aside (even one who stands), then stand there
+            self._step_to(aside, dt * max(self.speed, STEP_ASIDE_SPEED))
+            budget = 0.0
         while budget > 1e-12 and self.speed > 0:
             if not self._path:  # turn round at the end of the line
                 self._forward = not self._forward
@@ -85,7 +94,9 @@ class Passerby:
             target = self._path[0]
             delta = target - self.position
             dist = float(np.hypot(*delta))
-            if dist < 1e-9:
+            if dist < 1e-9 or (self._turning_point(target)
+                               and self.give_way.gap(target) < self.give_way.options.keep):
+                # reached, or the end of the line is where the robot stands: turn round
                 self._path.pop(0)
                 continue
             step = min(dist, budget)
@@ -99,6 +110,24 @@ class Passerby:
             self.position, budget = new, budget - step
             if dist - step <= 1e-9:
                 self._path.pop(0)
+        self._place(before, dt)
+
+    def _turning_point(self, target: np.ndarray) -> bool:
+        """True if ``target`` is an end of the walker's line (where they turn round)."""
+        return any(float(np.hypot(*(target - end))) < 1e-9
+                   for end in (self.route[0], self.route[-1]))
+
+    def _step_to(self, spot: np.ndarray, reach: float) -> None:
+        """Up to ``reach`` metres towards ``spot`` if the step keeps clear of the robot."""
+        delta = spot - self.position
+        dist = float(np.hypot(*delta))
+        if dist > 1e-9:
+            new = self.position + delta / dist * min(dist, reach)
+            if self.give_way.allows(self.position, new):
+                self.position = new
+
+    def _place(self, before: np.ndarray, dt: float) -> None:
+        """The body where the walker now is, facing the way they moved."""
         self.velocity = (self.position - before) / dt if dt > 0 else np.zeros(2)
         heading = math.atan2(self.velocity[1], self.velocity[0]) if self.velocity.any() else 0.0
         pb.resetBasePositionAndOrientation(self.body, [*self.position, self._z],

@@ -27,10 +27,11 @@ velocities that can stop short of an obstacle — here short of a *clearance* ar
 5. *Clearance*: a velocity is admissible only if the robot polygon, on its arc up to
    its stopping time, stays ``clearance`` away from every point — the robot never plans
    to come closer than the clearance.  When something is already inside it (a person
-   stepped close, a doorframe), a velocity may not close that gap (a turn on the spot
-   by at most ``clearance_slack``), so the robot can turn, drive along and out of the
-   band but not creep further in.  The gaps come from a distance field of the points
-   (:func:`~.braking_gap.braking_gaps`).
+   stepped close, a corner the sparse rays missed), a velocity may come no closer than
+   ``clearance_floor`` (above the stop margin), so the robot can slide past a corner;
+   below the floor it may not close the gap at all (a turn on the spot by at most
+   ``clearance_slack``), so it turns, drives along or out but never creeps in.  The
+   gaps are measured on the braking arcs (:func:`~.braking_gap.braking_gaps`).
 6. *Predicted motion*: people tracked over the last scans (``movers``: position,
    constant velocity, radius) enter the time to collision by sampling the robot's arc
    and their straight walk (:func:`~.clearance.moving_time_to_collision`); against a
@@ -86,8 +87,10 @@ class DwaOptions:
     path_reach: float = 0.5  # [m] farther from the path than this earns nothing
     local_window: float = 3.0  # [m] side of the square local map around the robot
     clearance: float = 0.05  # [m] admissible velocities brake before coming this close
-    #: [m] with something already inside the clearance, a turn on the spot may close the
-    #: gap by this much (the outline is a polygon whose corners swing out); driving may not
+    #: [m] with something already inside the clearance a velocity may close the gap down
+    #: to this (sliding past a corner); below it, only a turn on the spot may close it, by
+    #: ``clearance_slack`` (the outline is a polygon whose corners swing out)
+    clearance_floor: float = 0.035
     clearance_slack: float = 0.01
     stop_margin: float = 0.03  # [m] anything closer than this: hard stop
     escape_time: float = 0.3  # [s] a turn-away must open the gap over this time
@@ -392,10 +395,14 @@ def _times_to_collision(polygon: np.ndarray, local: np.ndarray, people: np.ndarr
     stopping = o.period + braking / 2.0 + o.safety_time
     keeps = np.ones(v.shape, dtype=bool)
     if o.clearance > 0.0 and len(local):
-        now = min(o.clearance, float(polygon_distance(local, polygon).min()))
-        # inside the clearance: no closer at all, but for a turn on the spot's corners
-        need = now - np.where(np.abs(v) > 1e-9, 1e-4, o.clearance_slack)
-        keeps = braking_gaps(polygon, local, v, w, stopping, now) >= need
+        now = float(polygon_distance(local, polygon).min())
+        if now >= o.clearance:
+            need = np.full(v.shape, o.clearance)
+        elif now >= o.clearance_floor:  # inside the clearance: slide past, not below the floor
+            need = np.full(v.shape, o.clearance_floor)
+        else:  # below the floor: no closer, but for a turn on the spot's swinging corners
+            need = now - np.where(np.abs(v) > 1e-9, 1e-4, o.clearance_slack)
+        keeps = braking_gaps(polygon, local, v, w, stopping, float(need.max())) >= need
     if len(people):
         times = np.arange(0.0, o.prediction_horizon + o.prediction_step / 2, o.prediction_step)
         gaps = moving_gaps(polygon, people, v, w, times)  # (S, T)

@@ -431,11 +431,21 @@ class Navigator:
         return waypoints[max(0, nearest - 2): nearest + cells]
 
     def _local_goal(self, waypoints: np.ndarray, believed: np.ndarray) -> np.ndarray:
-        """The path point ``lookahead`` metres past the one nearest the robot."""
+        """The path point ``lookahead`` metres past the one nearest the robot — or, round
+        a corner, the farthest one before it in straight sight: the segment from the
+        robot to it crosses no lethal cell of the cost map, so heading for it does not
+        cut the corner onto a doorframe or a box (the nearest point ahead otherwise)."""
         nearest = int(np.argmin(np.hypot(*(waypoints - believed[:2]).T)))
         steps = np.r_[0.0, np.cumsum(np.hypot(*np.diff(waypoints[nearest:], axis=0).T))]
         ahead = int(np.searchsorted(steps, self.options.lookahead))
-        return waypoints[min(nearest + ahead, len(waypoints) - 1)]
+        last = min(nearest + ahead, len(waypoints) - 1)
+        fractions = np.linspace(0.0, 1.0, 16)[:, None]
+        for k in range(last, nearest, -1):
+            line = believed[:2] + fractions * (waypoints[k] - believed[:2])
+            row, col = self.costmap.world_to_cell(line[1:])
+            if np.isfinite(self.costmap.cost[row, col]).all():
+                return waypoints[k]
+        return waypoints[min(nearest + 1, len(waypoints) - 1)]
 
     def _final_approach(self, xy: np.ndarray, polygon: np.ndarray) -> float:
         """Turn towards the last few centimetres and drive them straight (a differential
