@@ -42,3 +42,27 @@ def test_doorway_with_close_range_safety_touches_nobody() -> None:
     before = run_scenario("doorway", 1, safety=False)  # the same seed as it stood before
     assert before.person_contacts >= 1  # the person walked through the robot
 
+
+
+def test_runs_split_over_seed_ranges_sum_up(tmp_path, capsys) -> None:
+    import json
+    from dataclasses import asdict
+
+    from carebook.bench.crowd import CrowdRun, main
+
+    runs = [CrowdRun("doorway", 0, "succeeded", 12.0, 0, 1, 0, -0.02, 3),
+            CrowdRun("doorway", 1, "blocked", 40.0, 0, 0, 2, 0.03, 9),
+            CrowdRun("corridor", 0, "succeeded", 30.0, 0, 0, 0, float("inf"), 0)]
+    first, second = tmp_path / "a.jsonl", tmp_path / "b.jsonl"
+    first.write_text(json.dumps(asdict(runs[0])) + "\n")
+    second.write_text("\n".join(json.dumps({**asdict(r), "min_gap": r.min_gap
+                                            if r.min_gap != float("inf") else None})
+                                for r in runs[1:]) + "\n")
+    assert main(["doorway", "--summarise", str(first), str(second)]) == 0
+    figures = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert figures["runs"] == 2 and figures["success_rate"] == 0.5  # the corridor's left out
+    assert figures["person_contacts"] == 1 and figures["near_misses"] == 2
+    assert figures["min_gap"] == -0.02 and figures["outcomes"] == {"blocked": 1, "succeeded": 1}
+    with pytest.raises(SystemExit):
+        main(["doorway", "--summarise", str(tmp_path / "missing.jsonl")])
+    assert "cannot read runs" in capsys.readouterr().err

@@ -24,9 +24,12 @@ no predicted motion, people who do not give way) — the *before* of the figures
 
 from __future__ import annotations
 
+import argparse
+import json
 import math
 import statistics
-from dataclasses import asdict, dataclass, replace
+import sys
+from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
 
@@ -138,7 +141,13 @@ def run_scenario(scenario: str, seed: int, safety: bool = True) -> CrowdRun:
 def crowd_figures(scenario: str, runs: int, seed: int = 0, safety: bool = True
                   ) -> CrowdFigures:
     """``runs`` seeded runs of ``scenario`` (seeds ``seed, seed + 1, ...``), summed up."""
-    done = [run_scenario(scenario, seed + k, safety) for k in range(runs)]
+    return summarise(scenario, safety,
+                     [run_scenario(scenario, seed + k, safety) for k in range(runs)])
+
+
+def summarise(scenario: str, safety: bool, done: list[CrowdRun]) -> CrowdFigures:
+    """The figures of a scenario over the runs ``done`` (e.g. seed ranges run apart)."""
+    runs = len(done)
     outcomes: dict[str, int] = {}
     for r in done:
         outcomes[r.reason] = outcomes.get(r.reason, 0) + 1
@@ -153,6 +162,51 @@ def crowd_figures(scenario: str, runs: int, seed: int = 0, safety: bool = True
 
 def crowd_json(scenario: str, runs: int, seed: int = 0, safety: bool = True) -> dict:
     """:func:`crowd_figures` as JSON-ready data (no infinities: ``None`` for none)."""
-    out = asdict(crowd_figures(scenario, runs, seed, safety))
+    return _finite(asdict(crowd_figures(scenario, runs, seed, safety)))
+
+
+def _finite(data: dict) -> dict:
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
-            for k, v in out.items()}
+            for k, v in data.items()}
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m carebook.bench.crowd SCENARIO --runs N --seed S [--before]``: one JSON
+    line per run as it finishes (so a long batch can be split over seed ranges and
+    stopped at any time), then the scenario's figures; ``--summarise FILE ...`` sums up
+    the run lines of earlier batches instead."""
+    parser = argparse.ArgumentParser(prog="python -m carebook.bench.crowd",
+                                     description=main.__doc__)
+    parser.add_argument("scenario", choices=SCENARIOS)
+    parser.add_argument("--runs", type=int, default=100, help="seeded runs (default 100)")
+    parser.add_argument("--seed", type=int, default=0, help="first seed (default 0)")
+    parser.add_argument("--before", action="store_true",
+                        help="without the close-range safety (people do not give way)")
+    parser.add_argument("--summarise", nargs="+", metavar="FILE",
+                        help="JSON-lines files of runs to sum up (no runs are made)")
+    args = parser.parse_args(argv)
+    safety = not args.before
+    if args.summarise:
+        names = {f.name for f in fields(CrowdRun)}
+        done = []
+        for name in args.summarise:
+            try:
+                with open(name, encoding="utf-8") as lines:
+                    rows = [json.loads(line) for line in lines if line.strip()]
+            except (OSError, ValueError) as err:
+                parser.error(f"cannot read runs from {name}: {err}")
+            done += [CrowdRun(**{k: (math.inf if v is None and k == "min_gap" else v)
+                                 for k, v in row.items() if k in names})
+                     for row in rows if row.get("scenario") == args.scenario
+                     and row.get("safety", safety) == safety]
+    else:
+        done = []
+        for seed in range(args.seed, args.seed + args.runs):
+            done.append(run_scenario(args.scenario, seed, safety))
+            print(json.dumps({**_finite(asdict(done[-1])), "safety": safety}), flush=True)
+    print(json.dumps(_finite(asdict(summarise(args.scenario, safety, done)))))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
