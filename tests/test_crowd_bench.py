@@ -38,7 +38,7 @@ def test_doorway_with_close_range_safety_touches_nobody() -> None:
     after = run_scenario("doorway", 1)
     assert after.succeeded
     assert after.robot_contacts == after.person_contacts == 0
-    assert after.hard_stops > 0  # the person came close; the robot stopped for them
+    assert after.near_misses == 0  # it kept its distance: never within 5 cm of them
     before = run_scenario("doorway", 1, safety=False)  # the same seed as it stood before
     assert before.person_contacts >= 1  # the person walked through the robot
 

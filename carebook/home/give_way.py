@@ -17,10 +17,11 @@ rule for one walker:
 * a walker the robot is heading for — standing, walking slowly ahead of it, or coming
   towards it — who has had it within ``notice`` metres for ``patience`` seconds makes
   room (:meth:`GiveWay.make_room`): steps up to ``aside`` metres to the side of the
-  robot's way they are on (as far as the walls let them) and stands there until the
-  robot has passed or ``wait_aside`` seconds have gone by, as people do for one another
-  in a narrow corridor.  A walker who does not keep clear (``keep = -inf``) does not
-  make room either.
+  robot's way they are on (as far as the walls let them, and at least ``min_step``: in
+  a doorway there is no room to make, and they walk on) and stands there until the
+  robot has passed or ``wait_aside`` seconds have gone by (and anew if the robot turns
+  their way again), as people do for one another in a narrow corridor.  A walker who
+  does not keep clear (``keep = -inf``) does not make room either.
 
 The robot is seen as the disc of its base (``Robot.footprint_radius``) around its base
 pose: a person judges the robot's body, not its arm.
@@ -49,6 +50,7 @@ class GiveWayOptions:
     notice: float = 1.0  # [m] gap at which a walker the robot heads for notices it
     heading_cone: float = math.radians(35.0)  # [rad] "heads for": the walker within this
     wait_aside: float = 20.0  # [s] standing aside at most this long
+    min_step: float = 0.25  # [m] a step aside shorter than this makes no room: walk on
 
 
 class GiveWay:
@@ -117,9 +119,11 @@ class GiveWay:
                 return spot
         return None
 
-    def make_room(self, position: np.ndarray) -> np.ndarray | None:
-        """Where the walker at ``position`` stands aside for the robot heading at them:
-        the spot (walk there, then stand) while making room, ``None`` otherwise (walk on).
+    def make_room(self, position: np.ndarray, velocity: np.ndarray | None = None
+                  ) -> np.ndarray | None:
+        """Where the walker at ``position`` (walking at ``velocity`` [m/s]) stands aside
+        for the robot heading at them: the spot (walk there, then stand) while making
+        room, ``None`` otherwise (walk on).  One who crosses the robot's way walks on.
         """
         o = self.options
         if o.keep == -math.inf:
@@ -128,17 +132,24 @@ class GiveWay:
         x, y, yaw = self.home.robot.base_pose()
         robot = np.array([x, y])
         now = self.home.clock.now
+        way = np.array([math.cos(yaw), math.sin(yaw)])
         if self._aside is not None:
-            spot, way, since = self._aside
-            passed = float((robot - position) @ way) > 0.0 and self.gap(position) > o.keep
+            spot, aside_way, since = self._aside
+            passed = (float((robot - position) @ aside_way) > 0.0
+                      and self.gap(position) > o.keep)
             if passed or now - since > o.wait_aside:
                 self._aside = None
                 return None
-            return spot
-        way = np.array([math.cos(yaw), math.sin(yaw)])
+            if float(way @ aside_way) > math.cos(math.pi / 4) or now - since < o.patience:
+                return spot
+            # the robot turned their way again (into the doorway they stepped back into):
+            # make room anew, across its new heading
+            self._aside = None
         ahead = position - robot
         bearing = math.atan2(float(way[0] * ahead[1] - way[1] * ahead[0]), float(way @ ahead))
-        if self.gap(position) > o.notice or abs(bearing) > o.heading_cone:
+        speed = 0.0 if velocity is None else float(np.hypot(*velocity))
+        crossing = speed > 0.05 and abs(float(way @ velocity)) < math.cos(math.pi / 4) * speed
+        if self.gap(position) > o.notice or abs(bearing) > o.heading_cone or crossing:
             self._noticed_since = None
             return None
         if self._noticed_since is None:
@@ -148,6 +159,8 @@ class GiveWay:
         side = np.array([-way[1], way[0]]) * (1.0 if bearing >= 0 else -1.0)
         for k in (1.0, 0.8, 0.6, 0.4, 0.25):  # as far to the side as is free
             spot = position + k * o.aside * side
+            if k * o.aside < o.min_step - 1e-9:
+                break  # no room to make here (a doorway, a wall at their side)
             if self._free(position, spot):
                 self._aside = (spot, way, now)
                 self._noticed_since = None

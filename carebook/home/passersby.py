@@ -80,7 +80,7 @@ class Passerby:
         before, budget = self.position.copy(), dt * self.speed
         if self.home.clock.now < self.leave_at:
             budget = 0.0
-        aside = self.give_way.make_room(self.position)
+        aside = self.give_way.make_room(self.position, self.velocity)
         if aside is not None:  # step aside (even one who stands), then stand there
             self._step_to(aside, dt * max(self.speed, STEP_ASIDE_SPEED))
             budget = 0.0

@@ -306,6 +306,8 @@ class Navigator:
             remaining = float(np.hypot(*(goal[:2] - believed[:2])))
             if remaining < o.approach_distance:
                 break
+            if cut_since is not None:  # waiting for the way to reopen is no dead end
+                mark = (now, trajectory[-1])
             mark, stuck = self._progress(mark, trajectory[-1], now)
             if stuck:
                 back_off_until = now + o.back_off_time
