@@ -124,3 +124,10 @@ def test_a_walker_turns_round_where_the_robot_stands_at_the_end_of_the_line(
     _run(corridor, 4.0)
     assert walker.position[0] > 2.0  # turned round and walks east again
     assert corridor.contacts.events() == []
+
+
+def test_a_walker_between_an_end_and_the_robot_on_the_other_waits(corridor: Home) -> None:
+    corridor.robot.set_base_pose(3.0, 0.65, 0.0)  # on one turning point
+    walker = add_passerby(corridor, "w", [(3.2, 0.65), (5.0, 0.65)], 0.8, start=(5.0, 0.65))
+    _run(corridor, 1.0)  # at the other end: nowhere to go, and no endless turning
+    assert np.allclose(walker.position, (5.0, 0.65))

@@ -84,8 +84,12 @@ class Passerby:
         if aside is not None:  # step aside (even one who stands), then stand there
             self._step_to(aside, dt * max(self.speed, STEP_ASIDE_SPEED))
             budget = 0.0
+        turns = 0
         while budget > 1e-12 and self.speed > 0:
             if not self._path:  # turn round at the end of the line
+                turns += 1
+                if turns > 2:  # at one end, the robot on the other: stand this step
+                    break
                 self._forward = not self._forward
                 ordered = self.route if self._forward else self.route[::-1]
                 self._path = list(ordered[1:]) or [ordered[0]]
