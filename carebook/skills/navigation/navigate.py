@@ -67,6 +67,7 @@ from carebook.skills.navigation.parking import (
     select_parking,
     select_person_parking,
 )
+from carebook.skills.navigation.people_tracks import PeopleTracks
 from carebook.skills.navigation.replan_log import Listener, Replan, ReplanRecorder
 from carebook.skills.navigation.targets import surface_reach, surface_target
 
@@ -97,6 +98,8 @@ class NavigationOutcome:
     doors_shut: tuple[str, ...] = ()  # doors the laser saw shut on the way (names)
     replan_log: tuple[Replan, ...] = ()  # every replan of the drive (:mod:`~.replan_log`)
     backed_out: float = 0.0  # [m] straight drive off a surface first (:mod:`~.backing_out`)
+    hard_stops: int = 0  # control periods in which something was inside the stop margin
+    back_offs: int = 0  # times the robot got nowhere and backed off (``stuck_time``)
 
     @property
     def succeeded(self) -> bool:
@@ -127,6 +130,8 @@ class Navigator:
         self._static_points = self.costmap.obstacle_points(sensed=False)
         self._gaps = door_gap_cells(self.costmap, home.layout)
         self._seen_shut: set[str] = set()
+        #: people around the robot, tracked over the last scans (their predicted motion)
+        self.people = PeopleTracks(self._static_points)
         self._count = 0  # navigations so far (indexes the localisation error draws)
         self._bias = (0.0, 0.0)
         self._listeners: list[Listener] = []
@@ -249,6 +254,8 @@ class Navigator:
                       if o.localisation_error else (0.0, 0.0))
         self._count += 1
         self.forget_sightings()
+        self.people.reset()
+        self._hard_stops = self._back_offs = 0
         if not self.costmap.is_free(goal[:2]):
             return self._outcome("goal_unreachable", goal, detail="goal is in an obstacle")
         started, origin = home.clock.now, np.array(home.robot.base_pose())
@@ -267,6 +274,7 @@ class Navigator:
         trajectory = [origin, np.array(home.robot.base_pose())][not self._backed_out.moved:]
         velocity, next_replan = (0.0, 0.0), t0 + o.replan_period
         polygon = robot_footprint(home.robot, o.arm_ring)
+        mark, back_off_until = (t0, trajectory[0]), -math.inf  # last progress; backing off
         while True:
             now = home.clock.now
             if now - t0 > o.timeout:
@@ -274,7 +282,8 @@ class Navigator:
                                  waypoints, accuracy, "timeout")
             believed = self.believed_pose()
             scan = home.robot.laser_scan(now)
-            hits = scan.points(tuple(believed))
+            hits = self.close_range_points(scan, believed)
+            movers = self.people.step(now, scan, tuple(believed)) if o.predict_people else None
             # (half a control period of slack: the clock rounds its time, so ``now``
             # may land an ulp short of ``next_replan`` and stretch a period to three)
             due = now >= next_replan - o.control_period / 2
@@ -303,14 +312,25 @@ class Navigator:
             remaining = float(np.hypot(*(goal[:2] - believed[:2])))
             if remaining < o.approach_distance:
                 break
-            if cut_since is not None:
-                command = None
+            if cut_since is not None:  # waiting for the way to reopen is no dead end
+                mark = (now, trajectory[-1])
+            mark, stuck = self._progress(mark, trajectory[-1], now)
+            if stuck:
+                back_off_until = now + o.back_off_time
+                self._back_offs += 1
+            backing_off = now < back_off_until
+            if (cut_since is not None and not backing_off
+                    and self._free_run(waypoints, believed) < o.queue_distance):
+                command = None  # cut close ahead: wait (drive on to queue behind a far cut)
             else:
                 limit = max(o.min_speed_limit, min(o.dwa.max_speed, o.slow_down * remaining))
                 step = dwa.evaluate(believed, velocity, self._local_goal(waypoints, believed),
                                     hits, polygon,
-                                    replace(o.dwa, max_speed=limit, period=o.control_period))
+                                    replace(o.dwa, max_speed=limit, period=o.control_period),
+                                    movers=movers, escape=backing_off,
+                                    path=self._path_ahead(waypoints, believed))
                 command = step.command
+                self._hard_stops += step.hard_stop
             if command is None:
                 stops += cut_since is None
                 home.robot.stop()
@@ -333,6 +353,36 @@ class Navigator:
         return doors_seen_shut(self.costmap, self._gaps, self.home.layout,
                                self.home.person.position[:2], self.options.door_seen_shut,
                                self.options.person_outline)
+    def close_range_points(self, scan: object, believed: np.ndarray) -> np.ndarray:
+        """The laser's returns and the proximity ring's (what lies inside the laser's
+        minimum range, :mod:`carebook.home.proximity`) as world points."""
+        points = scan.points(tuple(believed))
+        if not self.options.close_range_sensing:
+            return points
+        ring = self.home.robot.proximity_scan(scan.time)
+        return np.vstack([points, ring.points(tuple(believed))])
+
+    def _progress(self, mark: tuple[float, np.ndarray], pose: np.ndarray, now: float
+                  ) -> tuple[tuple[float, np.ndarray], bool]:
+        """The last pose that counted as progress, and whether the robot has now got
+        nowhere (moved and turned too little) for ``stuck_time``."""
+        o = self.options
+        since, then = mark
+        turned = abs(math.remainder(float(pose[2] - then[2]), 2 * math.pi))
+        if float(np.hypot(*(pose[:2] - then[:2]))) > o.stuck_distance or turned > o.stuck_turn:
+            return (now, pose), False
+        if now - since > o.stuck_time:
+            return (now, pose), True
+        return mark, False
+
+    def _free_run(self, waypoints: np.ndarray, believed: np.ndarray) -> float:
+        """How far [m] the last path runs from the robot before a lethal cell."""
+        nearest = int(np.argmin(np.hypot(*(waypoints - believed[:2]).T)))
+        ahead = waypoints[nearest:]
+        row, col = self.costmap.world_to_cell(ahead)
+        blocked = ~np.isfinite(self.costmap.cost[row, col])
+        steps = np.r_[0.0, np.cumsum(np.hypot(*np.diff(ahead, axis=0).T))]
+        return float(steps[np.argmax(blocked)]) if blocked.any() else math.inf
 
     def _parkable(self, xy: np.ndarray) -> bool:
         """A parking position: free in the cost map and indoors (the grid's margin
@@ -381,12 +431,29 @@ class Navigator:
             row, col = self._nearest_free[0][row, col], self._nearest_free[1][row, col]
         return int(row) * cols + int(col)
 
+    def _path_ahead(self, waypoints: np.ndarray, believed: np.ndarray) -> np.ndarray:
+        """The global path's points from the one nearest the robot to twice the local
+        goal's distance ahead (the DWA's path term)."""
+        nearest = int(np.argmin(np.hypot(*(waypoints - believed[:2]).T)))
+        cells = int(2 * self.options.lookahead / self.costmap.options.resolution) + 1
+        return waypoints[max(0, nearest - 2): nearest + cells]
+
     def _local_goal(self, waypoints: np.ndarray, believed: np.ndarray) -> np.ndarray:
-        """The path point ``lookahead`` metres past the one nearest the robot."""
+        """The path point ``lookahead`` metres past the one nearest the robot — or, round
+        a corner, the farthest one before it in straight sight: the segment from the
+        robot to it crosses no lethal cell of the cost map, so heading for it does not
+        cut the corner onto a doorframe or a box (the nearest point ahead otherwise)."""
         nearest = int(np.argmin(np.hypot(*(waypoints - believed[:2]).T)))
         steps = np.r_[0.0, np.cumsum(np.hypot(*np.diff(waypoints[nearest:], axis=0).T))]
         ahead = int(np.searchsorted(steps, self.options.lookahead))
-        return waypoints[min(nearest + ahead, len(waypoints) - 1)]
+        last = min(nearest + ahead, len(waypoints) - 1)
+        fractions = np.linspace(0.0, 1.0, 16)[:, None]
+        for k in range(last, nearest, -1):
+            line = believed[:2] + fractions * (waypoints[k] - believed[:2])
+            row, col = self.costmap.world_to_cell(line[1:])
+            if np.isfinite(self.costmap.cost[row, col]).all():
+                return waypoints[k]
+        return waypoints[min(nearest + 1, len(waypoints) - 1)]
 
     def _final_approach(self, xy: np.ndarray, polygon: np.ndarray) -> float:
         """Turn towards the last few centimetres and drive them straight (a differential
@@ -405,7 +472,8 @@ class Navigator:
                     break  # not worth a spin for a few millimetres
                 self._turn_to(bearing)
                 continue
-            hits = self.home.robot.laser_scan(self.home.clock.now).points(tuple(believed))
+            hits = self.close_range_points(self.home.robot.laser_scan(self.home.clock.now),
+                                           believed)
             local = dwa.to_robot_frame(believed, hits)
             speed = min(o.dwa.max_speed, remaining * math.cos(error) / o.control_period)
             ttc = dwa.time_to_collision(polygon, local, np.array([speed]), np.zeros(1))[0]
@@ -457,7 +525,8 @@ class Navigator:
                                  detail, door_graph_plans=self._door_plans,
                                  doors_shut=tuple(sorted(self._seen_shut)),
                                  replan_log=tuple(self._recorder.replans),
-                                 backed_out=self._backed_out.distance)
+                                 backed_out=self._backed_out.distance,
+                                 hard_stops=self._hard_stops, back_offs=self._back_offs)
 
     def _outcome(self, reason: str, goal: np.ndarray, detail: str = "",
                  parking: ParkingResult | None = None) -> NavigationOutcome:

@@ -65,7 +65,16 @@ class NavigationOptions:
     grasp_accuracy: float = 0.04  # [m] the pill box needs cm accuracy (§5)
     grasp_yaw_accuracy: float = math.radians(1.5)  # [rad]
     blocked_patience: float = 8.0  # [s] how long to wait for a cut path to reopen
+    #: [m] while the path is cut farther ahead than this the robot drives on along it
+    #: (queueing behind people who walk on); closer, it waits (inf: always waits)
+    queue_distance: float = 0.8
     timeout: float = 120.0  # [s] simulated time per navigation
+    #: [s] driving this long without getting anywhere (a dead end at a doorframe, a
+    #: standoff with a person): the robot backs off (``back_off_time``) and tries again
+    stuck_time: float = 3.0
+    stuck_distance: float = 0.05  # [m] moving less than this is getting nowhere ...
+    stuck_turn: float = 0.35  # [rad] ... and so is turning less than this
+    back_off_time: float = 1.5  # [s] of backing off or turning away (DWA escape)
     candidates_tried: int = 6  # [-] parking candidates checked for a path
     min_speed_limit: float = 0.05  # [m/s] floor of the slow-down limit near the goal
     # -- final approach and turn in place (a differential drive cannot converge by arcs)
@@ -84,3 +93,6 @@ class NavigationOptions:
     #: [-] share of a doorway's width the laser must see filled for the door to count as shut
     door_seen_shut: float = 0.5
     localisation_error: LocalisationError | None = None
+    #: the proximity ring's returns join the laser's (what lies inside its minimum range)
+    close_range_sensing: bool = True
+    predict_people: bool = True  # people tracked over the scans enter the DWA as movers
