@@ -50,13 +50,14 @@ def test_a_base_docked_2cm_from_the_table_backs_out_and_reaches_another_place(do
     polygon = robot_footprint(home.robot)
     assert polygon[:, 0].max() > home.robot.footprint_radius + 0.1  # the arm reaches ahead
     navigator = Navigator(home, NavigationOptions(timeout=60.0))
-    outcome = navigator.go_to_charging_station()
+    goal = np.array([4.0, 3.0, 0.0])  # the open floor between kitchen and living room
+    outcome = navigator.navigate_to(goal)
     assert outcome.succeeded, outcome.detail
     assert 0.05 < outcome.backed_out <= BackOutOptions().max_distance
     start, first = outcome.trajectory[0], outcome.trajectory[1]
     assert first[1] > start[1] + 0.5 * outcome.backed_out  # straight back, away from it
     assert abs(first[0] - start[0]) < 0.01 and abs(first[2] - start[2]) < 0.01
-    assert np.hypot(*(outcome.final_pose[:2] - home.layout.charging_station[:2])) < 0.1
+    assert np.hypot(*(outcome.final_pose[:2] - goal[:2])) < 0.1
 
 
 def test_without_backing_out_the_docked_base_never_leaves(docked):
